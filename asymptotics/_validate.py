@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 
+import mpmath
 import numpy as np
 
 __all__ = [
@@ -20,7 +21,13 @@ __all__ = [
     "check_interval",
     "check_positive_int",
     "check_commensurate",
+    "checked",
+    "checked_parameter",
 ]
+
+
+def _is_mpf(value):
+    return isinstance(value, mpmath.mpf)
 
 
 def _as_float_array(name, value, rng=None):
@@ -34,7 +41,7 @@ def _as_float_array(name, value, rng=None):
 
 def _first_bad(arr, bad):
     idx = np.flatnonzero(bad)
-    return arr.ravel()[idx[0]] if idx.size else None
+    return arr.ravel()[idx[0]].item() if idx.size else None
 
 
 def check_finite(name, value):
@@ -54,25 +61,98 @@ def _range_str(lo, hi, lo_open, hi_open):
     return f"{left}{lo_s}, {hi_s}{right}"
 
 
-def check_interval(name, value, lo, hi, *, lo_open=False, hi_open=False):
-    """Raise ``ValueError`` unless every element of ``value`` lies in the interval.
+def _in_range(lo_v, hi_v, lo, hi, lo_open, hi_open):
+    """Whether the extremes ``lo_v <= hi_v`` of the data lie in the interval (False for NaN)."""
+    if lo is not None and not ((lo_v > lo) if lo_open else (lo_v >= lo)):
+        return False
+    if hi is not None and not ((hi_v < hi) if hi_open else (hi_v <= hi)):
+        return False
+    return True
 
-    ``lo`` or ``hi`` may be ``None`` for an unbounded side.  NaN and inf are
-    rejected too; every message names the parameter and its valid range.
-    """
-    rng = _range_str(lo, hi, lo_open, hi_open)
-    arr = _as_float_array(name, value, rng)
+
+def _interval_failure(name, arr, lo, hi, lo_open, hi_open, rng):
+    """The ``ValueError`` for the first offending element of ``arr`` (the slow path, on failure only)."""
     nonfinite = ~np.isfinite(arr)
     if np.any(nonfinite):
-        raise ValueError(f"{name} must be finite and lie in {rng}, got {_first_bad(arr, nonfinite)!r}")
+        return ValueError(f"{name} must be finite and lie in {rng}, got {_first_bad(arr, nonfinite)!r}")
     bad = np.zeros(arr.shape, dtype=bool)
     if lo is not None:
         bad |= (arr <= lo) if lo_open else (arr < lo)
     if hi is not None:
         bad |= (arr >= hi) if hi_open else (arr > hi)
-    if np.any(bad):
-        raise ValueError(f"{name} must lie in {rng}, got {_first_bad(arr, bad)!r}")
+    return ValueError(f"{name} must lie in {rng}, got {_first_bad(arr, bad)!r}")
+
+
+def checked(name, value, lo=None, hi=None, *, lo_open=False, hi_open=False):
+    """Validate ``value`` like :func:`check_interval` and return it as a float64 array.
+
+    The pass over the data is two reductions (``min`` and ``max``, which
+    propagate NaN), so that validating costs a small fraction of one
+    elliptic-integral call per element; the element-wise search for the
+    offending value runs only when the check fails.  0-d input gives a 0-d
+    array (NumPy arithmetic on it returns NumPy scalars).
+
+    Examples
+    --------
+    >>> checked("L", [1.0, 2.0], 0.0, None, lo_open=True)
+    array([1., 2.])
+    >>> checked("m", 1.5, 0.0, 1.0)
+    Traceback (most recent call last):
+    ...
+    ValueError: m must lie in [0.0, 1.0], got 1.5
+    """
+    arr = value if type(value) is np.ndarray and value.dtype == np.float64 else None
+    if arr is None:
+        arr = _as_float_array(name, value, _range_str(lo, hi, lo_open, hi_open))
+    if arr.size:
+        lo_v, hi_v = arr.min(), arr.max()
+        # min/max propagate NaN; an infinite element is one of the two extremes
+        if not (math.isfinite(lo_v) and math.isfinite(hi_v) and _in_range(lo_v, hi_v, lo, hi, lo_open, hi_open)):
+            raise _interval_failure(name, arr, lo, hi, lo_open, hi_open, _range_str(lo, hi, lo_open, hi_open))
+    return arr
+
+
+def check_interval(name, value, lo, hi, *, lo_open=False, hi_open=False):
+    """Raise ``ValueError`` unless every element of ``value`` lies in the interval.
+
+    ``lo`` or ``hi`` may be ``None`` for an unbounded side.  NaN and inf are
+    rejected too; every message names the parameter and its valid range.
+    An mpmath number is compared at its own precision (so ``m1 = mpf('1e-400')``
+    is not mistaken for 0); returns ``value`` unchanged.
+    """
+    if _is_mpf(value):
+        if not (mpmath.isfinite(value) and _in_range(value, value, lo, hi, lo_open, hi_open)):
+            rng = _range_str(lo, hi, lo_open, hi_open)
+            what = "must be finite and lie in" if not mpmath.isfinite(value) else "must lie in"
+            raise ValueError(f"{name} {what} {rng}, got {value!r}")
+        return value
+    checked(name, value, lo, hi, lo_open=lo_open, hi_open=hi_open)
     return value
+
+
+def checked_parameter(m, m1, *, open_zero=False):
+    """Validate the PARAMETER ``m`` or its complement ``m1`` and return both as float64 arrays.
+
+    ``m1`` takes precedence when given.  The range is ``m in [0, 1)``
+    (``m1 in (0, 1]``), or ``m in (0, 1)`` (``m1 in (0, 1)``) when
+    ``open_zero``.  The one given is exact; the other is formed as ``1 - x``,
+    which is exact whenever it is the smaller of the two (Sterbenz), so the
+    smaller of ``(m, m1)`` always carries full relative accuracy: the
+    contract of the kernels of :mod:`asymptotics._generated`.
+
+    Examples
+    --------
+    >>> m, m1 = checked_parameter(None, 1e-20)
+    >>> float(m), float(m1)
+    (1.0, 1e-20)
+    """
+    if m1 is not None:
+        q = checked("m1", m1, 0.0, 1.0, lo_open=True, hi_open=open_zero)
+        return 1.0 - q, q
+    if m is None:
+        raise ValueError("give the parameter m (m in [0.0, 1.0)) or its complement m1 = 1 - m (m1 in (0.0, 1.0])")
+    p = checked("m", m, 0.0, 1.0, lo_open=open_zero, hi_open=True)
+    return p, 1.0 - p
 
 
 def check_positive_int(name, value):

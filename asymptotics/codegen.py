@@ -4,16 +4,17 @@ Stage 7 of the pipeline (see the package docstring).  Input: the derived
 expressions of :mod:`asymptotics.periodic`, :mod:`asymptotics.fold`,
 :mod:`asymptotics.landau`, after the rewrites of :mod:`asymptotics.rewrites`
 (Carlson R_D for 1 - E/K, the complement m1 for every elliptic parameter, the
-excess K - pi/2 for 2 - P).  Output: Python modules, one per branch and
-backend, written to ``asymptotics/_generated/``:
+excess K - pi/2 for 2 - P, the fast series reversion).  Output: Python
+modules, one per branch and backend, written to ``asymptotics/_generated/``:
 
 ==========================  ====================================================
-``periodic_f64.py``         periodic branch (MODULUS k), float64 layer
-``periodic_mp.py``          the same with mpmath (ambient precision)
+``periodic_f64.py``         periodic branch (MODULUS k), float64
+``periodic_mp.py``          the same with mpmath (ambient precision), inversion included
 ``fold_f64.py``             fold branch (PARAMETER m, or its complement m1)
-``fold_mp.py``              the same with mpmath
+``fold_mp.py``              the same with mpmath, inversion included
 ``limits_f64.py``           the infinite-sheet limit, the Landau expansion
-``series_f64.py``           truncated small-k / small-Delta/L series
+``series_f64.py``           truncated series: small k, small Delta/L, small m,
+                            Delta near Delta_F
 ==========================  ====================================================
 
 Every file is stamped with the generator, the SymPy version and the SHA-256
@@ -25,9 +26,19 @@ and diffs.  Regenerate with::
 
     python -m asymptotics.codegen
 
-Each generated public function validates its input with
-:mod:`asymptotics._validate` and says in its name whether it takes ``k``
-(``..._of_k``) or ``m`` (``..._of_m``, with the complement ``m1=``).
+Validate once.  Each float64 public function validates its input once (with
+:func:`asymptotics._validate.checked`, two reductions per array) and calls
+its kernel ``_<name>``, which takes validated float64 arrays and calls the
+bare special functions: ``scipy.special.ellipkm1(m1)`` for ``K(1 - m1)``,
+``scipy.special.elliprd`` for R_D, :func:`asymptotics.numeric.ellipe_kernel`
+(one ``scipy.special.ellipe`` call corrected for the rounding of
+``m = 1 - m1``) for E, :func:`asymptotics.numeric.ellipj_kernel` for the
+Jacobi functions.  Each special-function call is evaluated once
+(:func:`_hoist_special`), and the arithmetic around it is the cheapest of a
+few algebraically equal forms (:func:`cheap_form`, checked equal by
+``simplify`` at generation time).  Each public function says in its name
+whether it takes ``k`` (``..._of_k``) or ``m`` (``..._of_m``, with the
+complement ``m1=``).
 """
 
 from __future__ import annotations
@@ -37,17 +48,23 @@ import hashlib
 import os
 import sys
 from dataclasses import dataclass, field
+from functools import lru_cache
 from pathlib import Path
 
 import sympy as sp
-from sympy.printing.pycode import MpmathPrinter  # noqa: F401  (documents the printer family)
 
 from . import model
-from .jacobi import E, K, cn
-from .printing import JacobiMpmathPrinter, JacobiNumericPrinter
-from .rewrites import to_carlson, to_complement, two_minus_P_periodic
+from .jacobi import E, K, cn, dn, sn
+from .printing import JacobiMpmathPrinter, JacobiNumericPrinter, _complement
+from .rewrites import (
+    periodic_series_in_delta,
+    to_carlson,
+    to_complement,
+    two_minus_P_periodic,
+)
 
-__all__ = ["Spec", "modules", "render", "generate", "main", "OUT_DIR"]
+__all__ = ["Spec", "modules", "render", "generate", "main", "OUT_DIR", "cheap_form", "fold_weak_series",
+           "SERIES_ORDERS"]
 
 OUT_DIR = Path(__file__).resolve().parent / "_generated"
 GENERATOR = "asymptotics.codegen"
@@ -63,64 +80,128 @@ Delta = sp.Symbol("Delta", positive=True)
 delta = sp.Symbol("delta", positive=True)
 tau = sp.Symbol("tau", positive=True)
 
+#: Truncation orders of the generated series (any order can be generated; these are written).
+SERIES_ORDERS = {
+    "k": (2, 4, 6, 8, 10),  # periodic, in k^2
+    "delta": (1, 2, 3, 4, 5, 6, 7, 8),  # periodic P(Delta/L)
+    "m": (2, 3, 4, 6, 8),  # fold, small m
+    "weak": (1, 2, 3),  # fold P(Delta) near Delta_F, in t = L (Delta - Delta_F)/pi^2
+    "landau": (2, 3, 4, 6),  # Landau energy in m
+}
+
 
 @dataclass
 class Spec:
-    """One generated function: ``name(args)`` returning ``expr`` (or a hand-written ``body``)."""
+    """One generated function: ``name(args)`` returning ``expr`` (or a hand-written ``body``).
+
+    ``checks`` name the validations (keys of :data:`_CHECK_F64` / :data:`_CHECK_MP`),
+    in order; ``param`` is ``"k"`` (modulus), ``"m"`` (parameter in [0, 1)),
+    ``"m+"`` (parameter in (0, 1)) or ``""``.  The float64 kernel ``_<name>``
+    takes the validated arrays: ``m, m1`` first for a parameter, then the
+    other arguments.
+    """
 
     name: str
-    args: str  # the signature, e.g. "k, L, n"
+    args: str  # the public signature, e.g. "m, L, m1=None"
     doc: str
-    checks: list = field(default_factory=list)  # validation lines
-    preamble: str = ""  # key into the module's preambles
+    checks: list = field(default_factory=list)
+    param: str = ""
     expr: sp.Expr | None = None
-    body: list = field(default_factory=list)  # lines using {expr:NAME} placeholders
+    body: list = field(default_factory=list)  # lines using {NAME} placeholders (printed from ``sub``)
     sub: dict = field(default_factory=dict)  # NAME -> Expr printed into the body
+    backends: tuple = ("f64", "mp")
+    #: intermediate names ``[(symbol, expr), ...]`` assigned before ``expr`` (e.g. q = 2 n K/L, Eq. def-q)
+    lets: list = field(default_factory=list)
+    #: the derived expression before the rewrites (``expr`` rewrites back to it; tested)
+    origin: sp.Expr | None = None
+    #: the substitution that undoes :func:`asymptotics.rewrites.to_complement` (m1 -> 1 - m or 1 - k^2)
+    back: dict = field(default_factory=dict)
 
 
 # --------------------------------------------------------------------------- validation snippets
-CHK = {
-    "k": 'check_interval("k", k, 0.0, 1.0, hi_open=True)',
-    "L": 'check_interval("L", L, 0.0, None, lo_open=True)',
-    "n": 'n = check_positive_int("n", n)',
-    "s": 'check_finite("s", s)',
-    "Lcomm": "check_commensurate(L)",
-    "tau": 'check_interval("tau", tau, 0.0, None, lo_open=True)',
-    "Delta_inf": 'check_interval("Delta", Delta, 0.0, None)',
-    "delta": 'check_interval("delta", delta, 0.0, 1.0, hi_open=True)',
+_CHECK_F64 = {
+    "k": ['k = checked("k", k, 0.0, 1.0, hi_open=True)'],
+    "L": ['L = checked("L", L, 0.0, None, lo_open=True)'],
+    "n": ['n = check_positive_int("n", n)'],
+    "s": ['s = checked("s", s)'],
+    "Lcomm": ["check_commensurate(L)", 'L = checked("L", L, 0.0, None, lo_open=True)'],
+    "tau": ['tau = checked("tau", tau, 0.0, None, lo_open=True)'],
+    "Delta_inf": ['Delta = checked("Delta", Delta, 0.0, None)'],
+    "delta": ['delta = checked("delta", delta, 0.0, 1.0, hi_open=True)'],
+    "Delta<L": ["check_delta_below_L(Delta, L)", 'Delta = checked("Delta", Delta)'],
+    "Delta_fold": ["check_delta_fold(Delta, L, {DF})", 'Delta = checked("Delta", Delta)'],
+    "m": ["m, m1 = checked_parameter(m, m1)"],
+    "m+": ["m, m1 = checked_parameter(m, m1, open_zero=True)"],
 }
-
-_PRE_F64 = {
-    "k": ["k = numpy.asarray(k, dtype=float)", "m1 = (1.0 - k) * (1.0 + k)  # exact to rounding as k -> 1"],
+_MPF = "{a} = mpmath.mpf({a})"
+_CHECK_MP = {
+    "k": ['check_interval("k", k, 0.0, 1.0, hi_open=True)', "k = mpmath.mpf(k)"],
+    "L": ['check_interval("L", L, 0.0, None, lo_open=True)', "L = mpmath.mpf(L)"],
+    "n": ['n = check_positive_int("n", n)'],
+    "s": ['check_finite("s", s)', "s = mpmath.mpf(s)"],
+    "Lcomm": ["check_commensurate(L)", "L = mpmath.mpf(L)"],
+    "tau": ['check_interval("tau", tau, 0.0, None, lo_open=True)', "tau = mpmath.mpf(tau)"],
+    "Delta_inf": ['check_interval("Delta", Delta, 0.0, None)', "Delta = mpmath.mpf(Delta)"],
+    "delta": ['check_interval("delta", delta, 0.0, 1.0, hi_open=True)', "delta = mpmath.mpf(delta)"],
+    "Delta<L": ["check_delta_below_L(Delta, L)", "Delta = mpmath.mpf(Delta)"],
+    "Delta_fold": ["check_delta_fold(Delta, L, {DF})", "Delta = mpmath.mpf(Delta)"],
     "m": [
         "if m1 is None:",
-        '    check_interval("m", m, {mlo}, 1.0, hi_open=True{mlo_open})',
-        "    m = numpy.asarray(m, dtype=float)",
-        "    m1 = 1.0 - m",
-        "else:",
-        '    check_interval("m1", m1, 0.0, {m1hi}, lo_open=True{m1hi_open})',
-        "    m1 = numpy.asarray(m1, dtype=float)",
-        "    m = 1.0 - m1  # m1 is passed on exactly to K, E, dn",
-    ],
-}
-_PRE_MP = {
-    "k": ["k = mpmath.mpf(k)", "m1 = (1 - k) * (1 + k)"],
-    "m": [
-        "if m1 is None:",
-        '    check_interval("m", m, {mlo}, 1.0, hi_open=True{mlo_open})',
+        '    check_interval("m", m, 0.0, 1.0, hi_open=True)',
         "    m = mpmath.mpf(m)",
         "    m1 = 1 - m",
         "else:",
-        '    check_interval("m1", m1, 0.0, {m1hi}, lo_open=True{m1hi_open})',
+        '    check_interval("m1", m1, 0.0, 1.0, lo_open=True)',
+        "    m1 = mpmath.mpf(m1)",
+        "    m = 1 - m1",
+    ],
+    "m+": [
+        "if m1 is None:",
+        '    check_interval("m", m, 0.0, 1.0, lo_open=True, hi_open=True)',
+        "    m = mpmath.mpf(m)",
+        "    m1 = 1 - m",
+        "else:",
+        '    check_interval("m1", m1, 0.0, 1.0, lo_open=True, hi_open=True)',
         "    m1 = mpmath.mpf(m1)",
         "    m = 1 - m1",
     ],
 }
+_PARAM_PRE = {
+    ("k", "f64"): "m1 = (1.0 - k) * (1.0 + k)  # exact to rounding as k -> 1",
+    ("k", "mp"): "m1 = (1 - k) * (1 + k)",
+}
 
 
-def _m_range(open_zero):
-    return {"mlo": "0.0", "mlo_open": ", lo_open=True" if open_zero else "", "m1hi": "1.0",
-            "m1hi_open": ", hi_open=True" if open_zero else ""}
+# --------------------------------------------------------------------------- cheaper equal forms
+def _ops(e):
+    return sp.count_ops(e, visual=False)
+
+
+@lru_cache(maxsize=None)
+def cheap_form(expr):
+    """The cheapest to evaluate of a few algebraically equal forms of ``expr``.
+
+    Candidates: ``expr`` itself, ``factor(expr)``, and ``c + factor(expr - c)``
+    with ``c`` the constant term (e.g. the load ``2 + 16 m K^2/L^2 - 32
+    K^2/L^2`` becomes ``2 + 16 (m - 2) K^2/L^2``: seven operations instead of
+    ten, and no new cancellation, since the factored terms had one sign).
+    Special-function calls are atoms for ``factor``, so their arguments (the
+    complement ``1 - m1``) are kept.  Raises ``ArithmeticError`` unless the
+    choice simplifies back to ``expr`` (the rewrite-back check).
+    """
+    expr = sp.sympify(expr)
+    cands = [expr]
+    try:
+        cands.append(sp.factor(expr))
+        c, rest = expr.as_coeff_Add()
+        if c != 0 and rest != 0:
+            cands.append(c + sp.factor(rest))
+    except sp.PolynomialError:  # pragma: no cover - non-polynomial structure: keep the input
+        pass
+    best = min(cands, key=_ops)
+    if best is not expr and sp.simplify(best - expr) != 0:
+        raise ArithmeticError(f"cheap_form changed the value of {expr}: {best}")
+    return best
 
 
 # --------------------------------------------------------------------------- the source expressions
@@ -133,43 +214,60 @@ def _periodic_specs():
     eps_shift = (1 + (-1) ** n) / 2
 
     def comp(e):
-        return to_complement(e, mm, m1)
+        return cheap_form(to_complement(e, mm, m1))
 
-    P = comp(b.P.subs(periodic.q, qv))
+    q = periodic.q
+    qlet = [(q, comp(qv))]
+    P = comp(b.P)  # in q, Eq. (p-periodic); q = 2 n K/L is a let (Eq. def-q)
     dl = comp(to_carlson(b.Delta / L, mm))
     amp = comp(sp.simplify(-b.h_antiderivative / cn(periodic.u, mm)).subs(periodic.q, qv))
-    prof = comp(b.h_antiderivative.subs(periodic.u, periodic.q * s + eps_shift * K(mm)).subs(periodic.q, qv))
-    Pc = comp(b.P_commensurate)
+    prof = comp(b.h_antiderivative.subs(periodic.u, q * s + eps_shift * K(mm)))
     tmp = comp(two_minus_P_periodic(b.P_commensurate, mm))
-    k2 = periodic.series_in_delta(4)["k2"].subs(periodic.delta_ratio, Delta / L)
+    # Newton start: the series k^2(Delta/L) through (Delta/L)^6 (its error ~ t^7 is ~5e-8 at t = 1/9)
+    k2 = periodic_series_in_delta(6)["k2"].subs(periodic.delta_ratio, sp.Symbol("t"))
     kdoc = "Takes the MODULUS k in [0, 1)."
-    return [
+    origins = {
+        "periodic_P_of_k": b.P.subs(periodic.q, qv),
+        "periodic_P_commensurate_of_k": b.P_commensurate,
+        "periodic_two_minus_P_commensurate_of_k": 2 - b.P_commensurate,
+        "periodic_delta_over_L_of_k": b.Delta / L,
+        "periodic_delta_of_k": b.Delta,
+        "periodic_amplitude_of_k": sp.simplify(-b.h_antiderivative / cn(periodic.u, mm)).subs(periodic.q, qv),
+        "periodic_profile_of_k": b.h_antiderivative.subs(periodic.u, periodic.q * s + eps_shift * K(mm)).subs(periodic.q, qv),
+    }
+    return _with_origins(origins, {m1: 1 - mm}, [
         Spec("periodic_P_of_k", "k, L, n", f"Load P = q^2 + (1 - 2k^2)/q^2, q = 2 n K/L, Eq. (p-periodic). {kdoc}",
-             [CHK["k"], CHK["L"], CHK["n"]], "k", P),
+             ["k", "L", "n"], "k", P, lets=qlet),
         Spec("periodic_P_commensurate_of_k", "k, L",
              f"Load for L = N pi, n = N, Eq. (p-period-final); L must be commensurate. {kdoc}",
-             [CHK["k"], CHK["Lcomm"]], "k", Pc),
+             ["k", "Lcomm"], "k", P, lets=[(q, comp(2 * K(mm) / sp.pi))]),
         Spec("periodic_two_minus_P_commensurate_of_k", "k, L",
              f"2 - P for L = N pi through K - pi/2 (no cancellation near threshold). {kdoc}",
-             [CHK["k"], CHK["Lcomm"]], "k", tmp),
+             ["k", "Lcomm"], "k", tmp),
         Spec("periodic_delta_over_L_of_k", "k", f"Delta/L = 2 (1 - E/K) in the R_D form, Eq. (delta-period-final). {kdoc}",
-             [CHK["k"]], "k", dl),
+             ["k"], "k", dl),
         Spec("periodic_delta_of_k", "k, L", f"Delta = 2 L (1 - E/K), Eq. (delta-period-final). {kdoc}",
-             [CHK["k"], CHK["L"]], "k", comp(to_carlson(b.Delta, mm))),
+             ["k", "L"], "k", comp(to_carlson(b.Delta, mm))),
         Spec("periodic_amplitude_of_k", "k, L, n", f"Amplitude A = 2k/q of h = -(2k/q) cn(q s + eps K), q = 2nK/L. {kdoc}",
-             [CHK["k"], CHK["L"], CHK["n"]], "k", amp),
+             ["k", "L", "n"], "k", amp),
         Spec("periodic_profile_of_k", "s, k, L, n",
              f"Profile h(s) = -(2k/q) cn(q s + eps K), eps = (1 + (-1)^n)/2, Eq. (profile-period). {kdoc}",
-             [CHK["s"], CHK["k"], CHK["L"], CHK["n"]], "k", prof),
+             ["s", "k", "L", "n"], "k", prof, lets=qlet),
         Spec("periodic_k_of_delta", "Delta, L",
              "The MODULUS k at confinement Delta in [0, L): Newton on m = k^2 (asymptotics.rewrites."
-             "newton_periodic_m) from the series k^2(Delta/L) through (Delta/L)^4.",
-             [CHK["L"], "check_delta_below_L(Delta, L)"], "",
-             body=["t = numpy.asarray(Delta, dtype=float) / numpy.asarray(L, dtype=float)",
-                   "m0 = {start}",
-                   "return numpy.sqrt(newton_periodic_m(t, m0))"],
-             sub={"start": k2.subs(Delta / L, sp.Symbol("t"))}),
-    ]
+             "newton_periodic_m, or newton_periodic_m_mp) from the series k^2(Delta/L) through (Delta/L)^6.",
+             ["L", "Delta<L"], "",
+             body={"f64": ["t = Delta / L", "m0 = {start}", "return numpy.sqrt(newton_periodic_m(t, m0))"],
+                   "mp": ["t = Delta / L", "m0 = {start}", "return mpmath.sqrt(newton_periodic_m_mp(t, m0))"]},
+             sub={"start": sp.horner(k2)}),
+    ])
+
+
+def _with_origins(origins, back, specs):
+    for spc in specs:
+        if spc.name in origins:
+            spc.origin, spc.back = origins[spc.name], back
+    return specs
 
 
 def _fold_specs():
@@ -179,45 +277,51 @@ def _fold_specs():
     fm = fold.m
 
     def comp(e):
-        return to_complement(e.subs(fm, m).subs(fold.L, L), m, m1)
+        return cheap_form(to_complement(e.subs(fm, m).subs(fold.L, L), m, m1))
 
     mdoc = "Takes the PARAMETER m in [0, 1), or its complement m1 = 1 - m in (0, 1] (then m is ignored)."
-    sym = {fold.s: s} if hasattr(fold, "s") else {}
     h = b.h.subs({x: s for x in b.h.free_symbols if x.name == "s"})
     scale = sp.simplify(b.Delta / (E(fm) * K(fm)))
     if scale.has(fm):
         raise ArithmeticError(f"Delta is not (E K) times a function of L: {b.Delta}")
-    ws = fold.weak_elimination(3)
-    t = sp.Symbol("t")
-    m_start = ws["m_of_r"].subs(sp.Symbol("r", positive=True), sp.sqrt(t))
-    del sym
-    specs = [
+    t = sp.Symbol("tn")
+    r = sp.Symbol("r", positive=True)
+    m_start = sp.horner(fold_weak_series(3)["m_of_r"], wrt=r).subs(r, sp.sqrt(t))
+    sub = {"scale": scale.subs(fold.L, L), "DF": b.Delta_F.subs(fold.L, L), "start": m_start}
+    origins = {f"fold_{name}_of_m": e.subs(fm, m).subs(fold.L, L)
+               for name, e in (("P", b.P), ("delta", b.Delta), ("xi", b.xi), ("profile", h))}
+    return _with_origins(origins, {m1: 1 - m}, [
         Spec("fold_P_of_m", "m, L, m1=None", f"Load on the fold branch, Eq. (pressure-fold). {mdoc}",
-             [CHK["L"]], "m0", comp(b.P)),
+             ["m", "L"], "m", comp(b.P)),
         Spec("fold_delta_of_m", "m, L, m1=None", f"Displacement Delta = 16 E K/L, Eq. (Deltafold). {mdoc}",
-             [CHK["L"]], "m0", comp(b.Delta)),
+             ["m", "L"], "m", comp(b.Delta)),
         Spec("fold_xi_of_m", "m, L, m1=None",
              "Localization length xi, Eq. (localization-length). Takes the PARAMETER m in (0, 1), or m1 in (0, 1).",
-             [CHK["L"]], "m+", comp(b.xi)),
+             ["m+", "L"], "m+", comp(b.xi)),
         Spec("fold_profile_of_m", "s, m, L, m1=None", f"Profile h(s) on the fold branch, Eq. (localized-profile). {mdoc}",
-             [CHK["s"], CHK["L"]], "m0", comp(h)),
+             ["s", "m", "L"], "m", comp(h)),
         Spec("fold_m_m1_of_delta", "Delta, L",
              "The PARAMETER m and its complement m1 at displacement Delta in [Delta_F, L), Delta_F = 4 pi^2/L: "
-             "Newton in y = -log(m1) (asymptotics.rewrites.newton_fold_y) from the weak-localization series "
-             "m = sqrt(8 t) + ..., t = L (Delta - Delta_F)/pi^2, or from m1 = 16 exp(-Delta L/8). Returns (m, m1).",
-             [CHK["L"], "check_delta_fold(Delta, L, {DF})"], "",
-             body=["Delta = numpy.asarray(Delta, dtype=float)",
-                   "L = numpy.asarray(L, dtype=float)",
-                   "tau = Delta / ({scale})",
-                   "t = L * (Delta - ({DF})) / numpy.pi**2",
-                   "near = t < 0.05",
-                   "tn = numpy.where(near, t, 0.0)",
-                   "m0 = numpy.clip({start}, 0.0, 0.5)",
-                   "y0 = numpy.where(near, -numpy.log1p(-m0), 2.0 * (tau - numpy.log(4.0)))",
-                   "return newton_fold_y(tau, y0)"],
-             sub={"scale": scale.subs(fold.L, L), "DF": b.Delta_F.subs(fold.L, L), "start": m_start.subs(t, sp.Symbol("tn"))}),
-    ]
-    return specs
+             "Newton in y = -log(m1) (asymptotics.rewrites.newton_fold_y, or newton_fold_y_mp) from the "
+             "weak-localization series m = sqrt(8 t) + ..., t = L (Delta - Delta_F)/pi^2, or from "
+             "m1 = 16 exp(-Delta L/8). Returns (m, m1).",
+             ["L", "Delta_fold"], "",
+             body={"f64": ["tau = Delta / ({scale})",
+                           "t = L * (Delta - ({DF})) / numpy.pi**2",
+                           "near = t < 0.05",
+                           "tn = numpy.where(near, numpy.maximum(t, 0.0), 0.0)  # t < 0 by rounding at Delta_F",
+                           "m0 = numpy.clip({start}, 0.0, 0.5)",
+                           "y0 = numpy.where(near, -numpy.log1p(-m0), 2.0 * (tau - numpy.log(4.0)))",
+                           "return newton_fold_y(tau, y0)"],
+                   "mp": ["tau = Delta / ({scale})",
+                          "tn = max(L * (Delta - ({DF})) / mpmath.pi**2, 0)  # < 0 by rounding at Delta_F",
+                          "if tn < 0.05:",
+                          "    y0 = -mpmath.log1p(-min(max({start}, 0), mpmath.mpf(1) / 2))",
+                          "else:",
+                          "    y0 = 2 * (tau - mpmath.log(4))",
+                          "return newton_fold_y_mp(tau, y0)"]},
+             sub=sub),
+    ])
 
 
 def _limit_specs():
@@ -226,47 +330,296 @@ def _limit_specs():
     ss = fold.strong_series(2)
     ratio1 = ss["(2-P)_over_Delta^2/16"].subs(fold.m, 1)
     P_inf = 2 - Delta**2 / 16 * ratio1
-    dens = landau.density_from_engine()
-    dens = dens[0] if dens else landau.Density(1, sp.Rational(1, 4), sp.Rational(1, 16))
-    dG = to_complement(to_carlson(landau.landau_energy(dens).subs(landau.m, m).subs(landau.tau, tau), m), m, m1)
-    coeffs = landau.landau_series(4, dens)
+    dens = _landau_density()
+    dG0 = landau.landau_energy(dens).subs(landau.m, m).subs(landau.tau, tau)
+    dG = cheap_form(to_complement(to_carlson(dG0, m), m, m1))
+    coeffs = landau.landau_series(max(SERIES_ORDERS["landau"]), dens)
     specs = [
         Spec("infinite_sheet_P_of_delta", "Delta",
              "Infinite-sheet limit of the fold branch (m -> 1): P = 2 - Delta^2/16 (from (2 - P)/(Delta^2/16) = (2 - m)/E^2).",
-             [CHK["Delta_inf"]], "", P_inf),
+             ["Delta_inf"], "", P_inf, backends=("f64",)),
         Spec("landau_energy_of_m", "m, tau, m1=None",
              "Landau energy Delta G(m, tau) of Eq. (Landau), exact in K, E. Takes the PARAMETER m in (0, 1) or m1.",
-             [CHK["tau"]], "m+", dG),
+             ["m+", "tau"], "m+", dG, backends=("f64",), origin=dG0, back={m1: 1 - m}),
     ]
-    for j, c in coeffs.items():
+    for j in range(max(SERIES_ORDERS["landau"]) + 1):
         specs.append(Spec(f"landau_coefficient_{j}", "tau", f"Coefficient of m^{j} of the Landau energy Delta G, a polynomial in tau^2.",
-                          [CHK["tau"]], "", c.subs(landau.tau, tau) + 0 * tau))
+                          ["tau"], "", coeffs[j].subs(landau.tau, tau), backends=("f64",)))
+    for o in SERIES_ORDERS["landau"]:
+        ser = sum(coeffs[j].subs(landau.tau, tau) * m**j for j in range(o + 1))
+        specs.append(Spec(f"landau_energy_series_m{o}", "m, tau",
+                          f"The Landau expansion Delta G = sum_j c_j(tau) m^j through m^{o}, Eq. (Landau). "
+                          "Takes the PARAMETER m in [0, 1).",
+                          ["mser", "tau"], "", sp.horner(sp.expand(ser), wrt=m), backends=("f64",)))
     return specs
+
+
+def _landau_density():
+    from . import landau
+
+    dens = landau.density_from_engine()
+    # (1, 1/4, 1/16): the density the multiple-scale engine derives (see asymptotics.landau)
+    return dens[0] if dens else landau.Density(1, sp.Rational(1, 4), sp.Rational(1, 16))
+
+
+def fold_weak_series(order: int) -> dict:
+    """The fold branch near Delta_F: m(r) with r = sqrt(t) and (2 - P) L^2/pi^2 as a series in t.
+
+    ``t = L (Delta - Delta_F)/pi^2``.  The content of
+    :func:`asymptotics.fold.weak_elimination` (equal term by term, tested),
+    by fast rational arithmetic: from the small-m series Delta = (pi^2/L)
+    d(m), 2 - P = (pi^2/L^2) p(m) of :func:`asymptotics.fold.weak_series`,
+    ``t = d(m) - d(0) = m^2 g(m)`` and ``rho = r sqrt(8) = m sqrt(8 g(m))``
+    is a power series with rational coefficients (``8 g(0) = 1``), reverted
+    to ``m(rho)`` and composed into ``p``, which comes out even in ``rho``,
+    i.e. a power series in ``t = rho^2/8``.
+    """
+    from fractions import Fraction
+
+    from . import fold
+    from .rewrites import compose_power_series, revert_power_series, series_polynomial
+
+    ws = fold.weak_series(order + 2)
+    d = [Fraction(int(c.p), int(c.q)) for c in (sp.Rational(sp.Poly(ws["Delta"], fold.m).coeff_monomial(fold.m**j))
+                                                for j in range(order + 3))]
+    p = [Fraction(int(c.p), int(c.q)) for c in (sp.Rational(sp.Poly(ws["P"], fold.m).coeff_monomial(fold.m**j))
+                                                for j in range(order + 3))]
+    if d[1] != 0 or 8 * d[2] != 1:
+        raise ArithmeticError(f"unexpected weak series of Delta: {ws['Delta']}")
+    g8 = [8 * c for c in d[2:]] + [Fraction(0)] * 2  # 8 g(m) = 1 + ...
+    N = order + 1
+    rt = _ps_sqrt(g8[: N + 1], N)
+    rho_of_m = [Fraction(0)] + rt[:N]  # rho = m sqrt(8 g)
+    m_of_rho = revert_power_series(rho_of_m, N)
+    p_rho = compose_power_series(p, m_of_rho, N)
+    if any(p_rho[j] for j in range(1, N + 1, 2)):
+        raise ArithmeticError("p(rho) is not even in rho")
+    r = sp.Symbol("r", positive=True)
+    tt = sp.Symbol("t", positive=True)
+    m_r = sum(sp.Rational(c.numerator, c.denominator) * (sp.sqrt(8) * r) ** j for j, c in enumerate(m_of_rho))
+    p_t = series_polynomial([p_rho[2 * j] * 8**j for j in range(N // 2 + 1)], tt)
+    return {"m_of_r": sp.expand(m_r), "p_of_t": p_t}
+
+
+def _ps_sqrt(a, n):
+    """sqrt(a(x)) through x^n for a[0] = 1 (the recurrence of b^2 = a)."""
+    b = [a[0] ** 0] + [0] * n
+    for j in range(1, n + 1):
+        aj = a[j] if j < len(a) else 0
+        b[j] = (aj - sum(b[i] * b[j - i] for i in range(1, j))) / 2
+    return b
 
 
 def _series_specs():
-    from . import periodic
+    from . import fold, periodic
 
     b = periodic.derive()
     specs = []
-    for order in (2, 4, 6, 8, 10):
+    for order in SERIES_ORDERS["k"]:
         specs.append(Spec(f"periodic_delta_over_L_series_k{order}", "k",
                           f"Small-k series of Delta/L through k^{order}. Takes the MODULUS k in [0, 1).",
-                          [CHK["k"]], "", periodic.series_in_k(b.Delta / L, order).subs(periodic.k, k)))
+                          ["k"], "", sp.horner(periodic.series_in_k(b.Delta / L, order).subs(periodic.k, k), wrt=k)))
         specs.append(Spec(f"periodic_P_commensurate_series_k{order}", "k",
                           f"Small-k series of P (L = N pi) through k^{order}. Takes the MODULUS k in [0, 1).",
-                          [CHK["k"]], "", periodic.series_in_k(b.P_commensurate, order).subs(periodic.k, k)))
-    # Through delta^4 only: series_in_delta(5) costs a minute of series reversion.
-    ser = periodic.series_in_delta(4)
-    for order in range(1, 5):
-        trunc = sum(ser["P"].coeff(periodic.delta_ratio, j) * delta**j for j in range(order + 1))
+                          ["k"], "", sp.horner(periodic.series_in_k(b.P_commensurate, order).subs(periodic.k, k), wrt=k)))
+    ser = periodic_series_in_delta(max(SERIES_ORDERS["delta"]))["P"]
+    for order in SERIES_ORDERS["delta"]:
+        trunc = sum(ser.coeff(periodic.delta_ratio, j) * delta**j for j in range(order + 1))
         specs.append(Spec(f"periodic_P_commensurate_series_delta{order}", "delta",
                           f"Small-Delta/L series of P (L = N pi) through delta^{order}, delta = Delta/L in [0, 1).",
-                          [CHK["delta"]], "", trunc))
+                          ["delta"], "", sp.horner(trunc, wrt=delta)))
+    ws = fold.weak_series(max(SERIES_ORDERS["m"]))
+    for order in SERIES_ORDERS["m"]:
+        d = sum(ws["Delta"].coeff(fold.m, j) * m**j for j in range(1, order + 1)) + ws["Delta"].subs(fold.m, 0)
+        p = sum(ws["P"].coeff(fold.m, j) * m**j for j in range(1, order + 1)) + ws["P"].subs(fold.m, 0)
+        specs.append(Spec(f"fold_delta_series_m{order}", "m, L",
+                          f"Small-m series of Delta = (pi^2/L) d(m) through m^{order}, Eq. (expansion-delta-loc). "
+                          "Takes the PARAMETER m in [0, 1).",
+                          ["mser", "L"], "", sp.pi**2 / L * sp.horner(d, wrt=m)))
+        specs.append(Spec(f"fold_P_series_m{order}", "m, L",
+                          f"Small-m series of P = 2 - (pi^2/L^2) p(m) through m^{order}, Eq. (expansion-p-loc). "
+                          "Takes the PARAMETER m in [0, 1).",
+                          ["mser", "L"], "", 2 - sp.pi**2 / L**2 * sp.horner(p, wrt=m)))
+    fw = fold_weak_series(2 * max(SERIES_ORDERS["weak"]))["p_of_t"]
+    tt = sp.Symbol("t", positive=True)
+    DF = fold.derive().Delta_F.subs(fold.L, L)
+    for order in SERIES_ORDERS["weak"]:
+        p = sum(fw.coeff(tt, j) * tt**j for j in range(1, order + 1)) + fw.subs(tt, 0)
+        expr = 2 - sp.pi**2 / L**2 * sp.horner(p, wrt=tt).subs(tt, L * (Delta - DF) / sp.pi**2)
+        specs.append(Spec(f"fold_P_of_delta_series_t{order}", "Delta, L",
+                          f"P on the fold branch near Delta_F = 4 pi^2/L, through t^{order}, t = L (Delta - Delta_F)/pi^2 "
+                          "(m eliminated; P = 2 - 2 Delta_F/L - 6 (Delta - Delta_F)/L + ...). Delta in [Delta_F, L).",
+                          ["L", "Delta_fold"], "", expr, sub={"DF": DF}))
     return specs
 
 
-# --------------------------------------------------------------------------- rendering
+# --------------------------------------------------------------------------- printing
+class _KernelPrinter(JacobiNumericPrinter):
+    """The float64 printer of the kernels: bare SciPy calls, no validation inside.
+
+    ``K(1 - x) -> scipy.special.ellipkm1(x)``, ``K(m) -> scipy.special.ellipk(m)``,
+    Jacobi functions -> :func:`asymptotics.numeric.ellipj_kernel`; E is
+    hoisted by :func:`_hoist_special` (it needs K) and never printed here.
+    """
+
+    def _print_elliptic(self, expr, **kwargs):
+        fmt, pr = self._module_format, self._print
+        par = expr.args[-1]
+        x = _complement(par)
+        if isinstance(expr, K):
+            return "%s(%s)" % (fmt("scipy.special.ellipkm1"), pr(x)) if x is not None else \
+                "%s(%s)" % (fmt("scipy.special.ellipk"), pr(par))
+        if isinstance(expr, (sn, cn, dn)):
+            idx = {"sn": 0, "cn": 1, "dn": 2}[expr._kind]
+            comp = pr(x) if x is not None else pr(1 - par)
+            return "%s(%s, %s)[%d]" % (fmt("asymptotics.numeric.ellipj_kernel"), pr(expr.args[0]), comp, idx)
+        raise TypeError(f"{expr} must be hoisted (E) or has no float64 kernel")
+
+    _print_sn = _print_cn = _print_dn = _print_am = _print_jacobi_epsilon = _print_elliptic
+    _print_K = _print_E = _print_elliptic
+    _print_elliptic_k = _print_elliptic_e = _print_elliptic_f = _print_elliptic
+
+
+def _printer(backend):
+    settings = {"fully_qualified_modules": True, "inline": True, "allow_unknown_functions": False}
+    return _KernelPrinter(settings) if backend == "f64" else JacobiMpmathPrinter(settings)
+
+
+_ELEMENTARY = (sp.exp, sp.log, sp.sin, sp.cos, sp.tan, sp.sinh, sp.cosh, sp.tanh, sp.asin, sp.atan, sp.Abs)
+
+
+def _hoist_special(expr, printer, backend, have_m):
+    """Evaluate each distinct special-function call once: ``(["_f0 = ...", ...], expr')``.
+
+    A restricted common-subexpression elimination: only whole calls of K, E,
+    R_D, K - pi/2 and the Jacobi functions are hoisted, each printed with its
+    own argument intact, so that a parameter of the form 1 - m1 still
+    reaches the special function as the complement m1 (a general CSE would
+    name 1 - m1 first and lose it).  In float64, ``E(p)`` becomes
+    ``ellipe_kernel(m, m1, K(p))`` with ``K(p)`` hoisted too.
+    """
+    calls = {f for f in expr.atoms(sp.Function) if not isinstance(f, _ELEMENTARY)}
+    if backend == "f64":
+        calls = {f for f in calls if expr.count(f) > 1 or isinstance(f, E)} | {K(f.args[0]) for f in calls if isinstance(f, E)}
+    else:
+        calls = {f for f in calls if expr.count(f) > 1}
+    # innermost first (an outer call can reuse an inner name); K before E
+    calls = sorted(calls, key=lambda f: (sp.count_ops(f), isinstance(f, E), sp.default_sort_key(f)))
+    names = sp.numbered_symbols("_f")
+    assigns, reps = [], {}
+    for f in calls:
+        name = next(names)
+        if backend == "f64" and isinstance(f, E):
+            par = f.args[0]
+            x = _complement(par)
+            mcode = "m" if (x == m1 and have_m) else printer.doprint(par)
+            xcode = printer.doprint(x if x is not None else 1 - par)
+            code = "%s(%s, %s, %s)" % (printer._module_format("asymptotics.numeric.ellipe_kernel"), mcode, xcode,
+                                       reps[K(par)])
+        else:
+            code = printer.doprint(f.xreplace(reps))
+        assigns.append(f"{name} = {code}")
+        reps[f] = name
+    return assigns, expr.xreplace(reps)
+
+
+def _full_expr(spec):
+    """``expr`` with the lets substituted (for the free symbols and the rewrite-back test)."""
+    e = spec.expr
+    for sym, val in reversed(spec.lets):
+        e = e.subs(sym, val)
+    return e
+
+
+def _kernel_lines(spec, printer, backend, have_m):
+    """Assignments (hoisted special calls, then the lets) and the returned expression's code."""
+    if not spec.lets:
+        assigns, reduced = _hoist_special(spec.expr, printer, backend, have_m)
+        return assigns, printer.doprint(reduced)
+    # hoist the calls of the lets and of expr together (K appears in both), then assign the lets
+    pack = sp.Tuple(*[v for _, v in spec.lets], spec.expr)
+    names = [sym for sym, _ in spec.lets]
+    if any(f.has(*names) and (pack.count(f) > 1 or isinstance(f, E)) for f in pack.atoms(sp.Function)):
+        raise NotImplementedError(f"{spec.name}: a hoisted call would depend on a let")
+    assigns, reduced = _hoist_special(pack, printer, backend, have_m)
+    assigns += [f"{sym.name} = {printer.doprint(v)}" for (sym, _), v in zip(spec.lets, reduced[:-1])]
+    return assigns, printer.doprint(reduced[-1])
+
+
+def _arg_names(spec):
+    return [a.strip().split("=")[0] for a in spec.args.split(",")]
+
+
+def _kernel_args(spec):
+    names = [a for a in _arg_names(spec) if a != "m1"]
+    if spec.param in ("m", "m+"):
+        names = ["m", "m1"] + [a for a in names if a != "m"]
+    return names
+
+
+def _short(spec):
+    e = spec.expr if spec.expr is not None else spec.sub
+    txt = "".join(f"{sym} = {sp.sstr(v)}; " for sym, v in spec.lets) + sp.sstr(e)
+    return txt if len(txt) <= 300 else txt[:297] + "..."
+
+
+def _check_lines(spec, backend, printer):
+    table = _CHECK_F64 if backend == "f64" else _CHECK_MP
+    subs = {kk: printer.doprint(v) for kk, v in spec.sub.items()}
+    out = []
+    for c in spec.checks:
+        if c == "mser":  # the PARAMETER m of a series: [0, 1), no complement
+            out += ['m = checked("m", m, 0.0, 1.0, hi_open=True)'] if backend == "f64" else \
+                ['check_interval("m", m, 0.0, 1.0, hi_open=True)', "m = mpmath.mpf(m)"]
+            continue
+        out += [line.format(**subs) for line in table[c]]
+    return out
+
+
+def _broadcast_terms(spec, expr_syms):
+    """``+ 0.0 * a`` for the array arguments the expression does not contain (so the result has their shape)."""
+    used = {x.name for x in expr_syms}
+    if spec.param in ("m", "m+") and ("m" in used or "m1" in used):
+        used |= {"m", "m1"}
+    if spec.param == "k" and "m1" in used:
+        used.add("k")
+    scalar = {"n"} | ({"L"} if "Lcomm" in spec.checks else set())  # n and a commensurate L are scalars
+    return "".join(f" + 0.0 * {a}" for a in _kernel_args(spec) if a not in scalar and a not in used)
+
+
+def _render_f64(spec, printer):
+    kname = "_" + spec.name
+    kargs = _kernel_args(spec)
+    lines = [f"def {spec.name}({spec.args}):", f'    """{spec.doc}', "", f"    Generated from: ``{_short(spec)}``.", '    """']
+    lines += ["    " + c for c in _check_lines(spec, "f64", printer)]
+    lines.append(f"    return {kname}({', '.join(kargs)})")
+    kern = ["", "", f"def {kname}({', '.join(kargs)}):",
+            f'    """Kernel of :func:`{spec.name}` on validated float64 arrays (no checks)."""']
+    if spec.expr is not None:
+        assigns, code = _kernel_lines(spec, printer, "f64", have_m="m" in kargs)
+        if spec.param == "k" and any("m1" in x for x in assigns + [code]):
+            kern.append("    " + _PARAM_PRE[("k", "f64")])
+        kern += ["    " + a for a in assigns]
+        kern.append(f"    return {code}{_broadcast_terms(spec, _full_expr(spec).free_symbols)}")
+    else:
+        subs = {kk: printer.doprint(v) for kk, v in spec.sub.items()}
+        kern += ["    " + b.format(**subs) for b in spec.body["f64"]]
+    return "\n".join(lines + kern) + "\n"
+
+
+def _render_mp(spec, printer):
+    lines = [f"def {spec.name}({spec.args}):", f'    """{spec.doc}', "", f"    Generated from: ``{_short(spec)}``.", '    """']
+    lines += ["    " + c for c in _check_lines(spec, "mp", printer)]
+    if spec.expr is not None:
+        if spec.param == "k":
+            lines.append("    " + _PARAM_PRE[("k", "mp")])
+        assigns, code = _kernel_lines(spec, printer, "mp", have_m=True)
+        lines += ["    " + a for a in assigns]
+        lines.append(f"    return {code}")
+    else:
+        subs = {kk: printer.doprint(v) for kk, v in spec.sub.items()}
+        lines += ["    " + b.format(**subs) for b in spec.body["mp"]]
+    return "\n".join(lines) + "\n"
 
 
 def modules() -> dict:
@@ -274,104 +627,24 @@ def modules() -> dict:
     per, fo = _periodic_specs(), _fold_specs()
     return {
         "periodic_f64.py": ("f64", per, "The periodic branch of Sec. III (MODULUS k), float64."),
-        "periodic_mp.py": ("mp", [x for x in per if x.expr is not None], "The periodic branch of Sec. III (MODULUS k), mpmath."),
+        "periodic_mp.py": ("mp", per, "The periodic branch of Sec. III (MODULUS k), mpmath."),
         "fold_f64.py": ("f64", fo, "The fold branch of Sec. IV (PARAMETER m, complement m1), float64."),
-        "fold_mp.py": ("mp", [x for x in fo if x.expr is not None], "The fold branch of Sec. IV (PARAMETER m, complement m1), mpmath."),
+        "fold_mp.py": ("mp", fo, "The fold branch of Sec. IV (PARAMETER m, complement m1), mpmath."),
         "limits_f64.py": ("f64", _limit_specs(), "The infinite-sheet limit and the Landau expansion of Sec. V, float64."),
-        "series_f64.py": ("f64", _series_specs(), "Truncated small-k and small-Delta/L series of the periodic branch, float64."),
+        "series_f64.py": ("f64", _series_specs(),
+                          "Truncated series: the periodic branch in k and Delta/L, the fold branch in m and near Delta_F, float64."),
     }
 
 
 def _source_hash(specs) -> str:
-    text = "\n".join(f"{sp_.name}({sp_.args}) = {sp.sstr(sp_.expr) if sp_.expr is not None else sp.sstr(sp_.sub)}"
+    text = "\n".join(f"{sp_.name}({sp_.args}) = {sp.sstr(sp_.lets)} {sp.sstr(sp_.expr) if sp_.expr is not None else sp.sstr(sp_.sub)}"
                      for sp_ in specs)
     return hashlib.sha256(text.encode()).hexdigest()
 
 
-def _printer(backend):
-    settings = {"fully_qualified_modules": True, "inline": True, "allow_unknown_functions": False}
-    return JacobiNumericPrinter(settings) if backend == "f64" else JacobiMpmathPrinter(settings)
-
-
-def _preamble(spec, backend):
-    table = _PRE_F64 if backend == "f64" else _PRE_MP
-    if spec.preamble == "k":
-        return table["k"]
-    if spec.preamble in ("m0", "m+"):
-        fmt = _m_range(spec.preamble == "m+")
-        return [line.format(**fmt) for line in table["m"]]
-    return []
-
-
-def _render_function(spec, backend, printer):
-    lines = [f"def {spec.name}({spec.args}):", f'    """{spec.doc}', "", f"    Generated from: ``{_short(spec)}``.", '    """']
-    pre = _preamble(spec, backend)
-    checks = [c.format(**{kk: printer.doprint(v) for kk, v in spec.sub.items()}) for c in spec.checks]
-    # checks of m / m1 live in the preamble; the others come first so that NaN never reaches it.
-    lines += ["    " + c for c in checks]
-    if backend == "mp" and spec.preamble not in ("k", "m0", "m+"):
-        for a in spec.args.split(","):
-            a = a.strip().split("=")[0]
-            if a not in ("n",):
-                lines.append(f"    {a} = mpmath.mpf({a})")
-    elif backend == "mp":
-        for a in spec.args.split(","):
-            a = a.strip().split("=")[0]
-            if a in ("L", "s", "tau"):
-                lines.append(f"    {a} = mpmath.mpf({a})")
-    lines += ["    " + p for p in pre]
-    if spec.expr is not None:
-        assigns, reduced = _hoist_special(spec.expr, printer)
-        lines += ["    " + a for a in assigns]
-        code = printer.doprint(reduced)
-        if backend == "f64":
-            lines.append(f"    return numpy.asarray({code}, dtype=float) + 0.0 * {_first_array_arg(spec)}")
-        else:
-            lines.append(f"    return {code}")
-    else:
-        subs = {kk: printer.doprint(v) for kk, v in spec.sub.items()}
-        lines += ["    " + b.format(**subs) for b in spec.body]
-    return "\n".join(lines) + "\n"
-
-
-def _hoist_special(expr, printer):
-    """Evaluate each distinct special-function call once: ``(["_f0 = ...", ...], expr')``.
-
-    A restricted common-subexpression elimination: only whole calls of K, E,
-    the Jacobi functions and the other non-elementary functions are hoisted,
-    each printed with its own argument intact, so that a parameter of the
-    form 1 - m1 still reaches the float64 layer as ``m1=`` (a general CSE
-    would name 1 - m1 first and lose the complement).
-    """
-    calls = sorted(
-        {f for f in expr.atoms(sp.Function) if not isinstance(f, _ELEMENTARY) and expr.count(f) > 1},
-        key=sp.default_sort_key,
-    )
-    # innermost first, so that an outer call can reuse an inner name
-    calls.sort(key=lambda f: sp.count_ops(f))
-    names = sp.numbered_symbols("_f")
-    assigns, reps = [], {}
-    for f in calls:
-        name = next(names)
-        assigns.append(f"{name} = {printer.doprint(f.xreplace(reps))}")
-        reps[f] = name
-    return assigns, expr.xreplace(reps)
-
-
-_ELEMENTARY = (sp.exp, sp.log, sp.sin, sp.cos, sp.tan, sp.sinh, sp.cosh, sp.tanh, sp.asin, sp.atan, sp.Abs)
-
-
-def _first_array_arg(spec):
-    # broadcast constant expressions to the input's shape (e.g. landau_coefficient_0 = 0)
-    names = [a.strip().split("=")[0] for a in spec.args.split(",")]
-    arr = [a for a in names if a != "n"]
-    return "numpy.asarray(%s, dtype=float)" % arr[0]
-
-
-def _short(spec):
-    e = spec.expr if spec.expr is not None else spec.sub
-    txt = sp.sstr(e)
-    return txt if len(txt) <= 300 else txt[:297] + "..."
+_VALIDATE_IMPORT = ("from asymptotics._validate import (  # noqa: F401\n"
+                    "    check_commensurate, check_delta_below_L, check_delta_fold, check_finite, check_interval,\n"
+                    "    check_positive_int, checked, checked_parameter,\n)")
 
 
 def render() -> dict:
@@ -379,15 +652,19 @@ def render() -> dict:
     out = {}
     names = []
     for fname, (backend, specs, desc) in modules().items():
+        specs = [x for x in specs if backend in x.backends]
         printer = _printer(backend)
-        body = [_render_function(spc, backend, printer) for spc in specs]
+        render_one = _render_f64 if backend == "f64" else _render_mp
+        body = [render_one(spc, printer) for spc in specs]
         imports = sorted(set(printer.module_imports) | ({"numpy"} if backend == "f64" else {"mpmath"}))
         head = _stamp(desc, _source_hash(specs))
         lines = [head, "from __future__ import annotations", ""]
         lines += [f"import {mod}" for mod in imports]
-        lines += ["", "from asymptotics._validate import (  # noqa: F401\n    check_commensurate, check_delta_below_L, check_delta_fold, check_finite, check_interval, check_positive_int,\n)"]
+        lines += ["", _VALIDATE_IMPORT]
         if backend == "f64":
             lines += ["from asymptotics.rewrites import newton_fold_y, newton_periodic_m  # noqa: F401"]
+        else:
+            lines += ["from asymptotics.rewrites import newton_fold_y_mp, newton_periodic_m_mp  # noqa: F401"]
         lines += ["", f"__all__ = {[spc.name for spc in specs]!r}"]
         text = "\n".join(lines) + "\n" + "\n\n" + "\n\n".join(body)
         out[fname] = text
@@ -423,6 +700,9 @@ Regenerate everything (from the project root):
 `tests/test_codegen.py` regenerates into a temporary folder and fails if the
 result differs from what is committed here; it prints the command above.
 Change the derivations or `codegen.py`, never these files.
+
+In the float64 modules each public function validates its input once and
+calls its kernel `_<name>` (validated float64 arrays, bare SciPy calls).
 """
 
 

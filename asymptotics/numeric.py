@@ -94,11 +94,13 @@ Jacobi functions, :func:`ellipj`:
    as ``2 e / (1 + e^2)``, ``e = exp(-|u|)``, which cannot overflow);
    ``m == 0`` gives ``sin u, cos u, 1`` (with the library's exact reduction).
 
-Complete integrals: ``K`` from the long-double AGM above (then rounded: the
-error is essentially the final float64 rounding); ``E`` from Carlson's
-symmetric form with positive terms only (DLMF 19.25.10 at ``phi = pi/2``)
-``E = m1 R_F(0, m1, 1) + (m m1 / 3) R_D(0, 1, m1)`` (``E(1) = 1`` exactly),
-which, unlike ``R_F - (m/3) R_D``, does not cancel as ``m -> 1``.
+Complete integrals: ``K`` from ``scipy.special.ellipkm1(m1)``, which takes the
+complement itself (the long-double AGM above gives the same to half an ulp, at
+a hundred times the cost; it is what :func:`ellipj` and the incomplete
+integrals use); ``E`` from ``scipy.special.ellipe(m)`` with a first-order
+correction for the rounding of ``m = 1 - m1`` (:func:`ellipe_kernel`:
+``E(1 - m1) = E(m) + (E - K)/(2m) ((1 - m) - m1)``, exact to ``m1 eps^2``),
+so that ``m1`` is honoured down to ``m1 -> 0`` (``E(1) = 1`` exactly).
 
 Incomplete integrals: ``phi`` is reduced in long double to the nearest
 multiple of pi/2 (Cody-Waite, three-part pi/2), giving ``phi = q pi + psi``
@@ -174,6 +176,8 @@ __all__ = [
     "ellipkinc_modulus",
     "ellipeinc_modulus",
     "EXTENDED_PRECISION",
+    "ellipe_kernel",
+    "ellipj_kernel",
 ]
 
 _LD = np.longdouble
@@ -290,14 +294,52 @@ def _complete_k_ld(m, m1):
     return np.where(zero, _LD(np.inf), _PI / (2 * a))
 
 
+def ellipe_kernel(m, m1, K):
+    """``E(m)`` from ``scipy.special.ellipe`` plus the first-order correction for the rounding of ``m``.
+
+    The kernel of :func:`ellipe` and of the generated float64 code, on
+    float64 arrays that are already validated: ``m, m1 in [0, 1]``,
+    ``m1 > 0``, ``m + m1 = 1`` with the smaller of the two exact (see
+    :func:`asymptotics._validate.checked_parameter`), and ``K = K(m)`` (from
+    ``scipy.special.ellipkm1(m1)``).  SciPy's ``ellipe`` takes only ``m``;
+    where ``m1`` is the exact one, ``m = fl(1 - m1)`` differs from
+    ``1 - m1`` by ``delta = (1 - m) - m1`` (computed exactly: both
+    subtractions are exact by Sterbenz' lemma when ``m >= 1/2``, and
+    ``delta = 0`` exactly when ``m < 1/2``), and
+    ``E(1 - m1) = E(m) + E'(m) delta`` with ``E' = (E - K)/(2m)``
+    (DLMF 19.4.1); the neglected ``E'' delta^2/2`` is below ``m1 eps^2``
+    relative.  Where ``m`` rounds to 1 (``m1 < 2**-54``) this gives
+    ``1 + (K - 1) m1/2`` (true: ``1 + (K - 1/2) m1/2 + ...``, DLMF 19.12.2).
+    ``np.maximum(m, 0.25)`` only avoids ``0/0`` at ``m = 0``, where
+    ``delta = 0``.  One SciPy call and seven array operations, against two
+    Carlson integrals (``R_F + R_D``, thirty times slower) for the
+    positive-term form; measured 1.4 eps worst against 40-digit mpmath for
+    ``m1`` in ``[2**-60, 1]`` (``scipy.special.ellipe(1 - m1)`` alone:
+    2.7 eps).
+    """
+    e = _sc.ellipe(m)
+    return e + (e - K) * ((1.0 - m) - m1) / (2.0 * np.maximum(m, 0.25))
+
+
 def _complete_e(m, m1):
-    """``E(m)`` in float64 (positive-term Carlson form), ``1`` where ``m1 == 0``."""
+    """``E(m)`` in float64 by :func:`ellipe_kernel`; ``1`` where ``m1 == 0``."""
     m = np.asarray(m, dtype=_F64)
     m1 = np.asarray(m1, dtype=_F64)
     zero = m1 == 0
-    m1s = np.where(zero, 1.0, m1)
-    e = m1s * _sc.elliprf(0.0, m1s, 1.0) + (m * m1s / 3.0) * _sc.elliprd(0.0, 1.0, m1s)
-    return np.where(zero, 1.0, e)
+    m1s = np.where(zero, 0.5, m1)
+    ms = np.where(zero, 0.5, m)
+    return np.where(zero, 1.0, ellipe_kernel(ms, m1s, _sc.ellipkm1(m1s)))
+
+
+def ellipj_kernel(u, m1):
+    """sn, cn, dn of float64 ``u`` and complementary parameter ``m1`` (float64), without validation.
+
+    The kernel of :func:`ellipj` for the generated float64 code: ``u``
+    finite, ``m1`` in ``[0, 1]``, both already validated; ``m = 1 - m1`` is
+    formed in long double.
+    """
+    q = np.asarray(m1, dtype=_F64).astype(_LD)
+    return _jacobi(np.asarray(u, dtype=_F64), _LD(1) - q, q)
 
 
 def _sech(u):
@@ -548,9 +590,10 @@ def ellipe(m=None, m1=None):
 
     Notes
     -----
-    ``E = m1 R_F(0, m1, 1) + (m m1/3) R_D(0, 1, m1)`` (DLMF 19.25.10 at
-    ``phi = pi/2``): a sum of positive terms, so no cancellation as
-    ``m -> 1`` (the textbook ``R_F(0, m1, 1) - (m/3) R_D(0, m1, 1)``
+    ``scipy.special.ellipe(m)`` at ``m = fl(1 - m1)``, corrected to first
+    order for the rounding of ``m`` by ``E' = (E - K)/(2m)`` (DLMF 19.4.1;
+    :func:`ellipe_kernel`), so that a tiny ``m1`` is honoured; no
+    cancellation (the textbook ``R_F(0, m1, 1) - (m/3) R_D(0, m1, 1)``
     subtracts two numbers of size ``log(1/m1)``).
 
     Examples

@@ -28,7 +28,11 @@ The rewrites (each has an exact inverse, tested by rewriting back):
   printers turn into ``ellipkm1(m1)`` / ``ellipk(.., m1=m1)``;
 * the inversions Delta -> k (periodic) and Delta -> m (fold): Newton's method
   with the analytic derivative, started from the series
-  (:func:`newton_periodic_m`, :func:`newton_fold_y`).
+  (:func:`newton_periodic_m`, :func:`newton_fold_y` in float64;
+  :func:`newton_periodic_m_mp`, :func:`newton_fold_y_mp` with mpmath);
+* the truncated series of the inversions: series reversion by Lagrange
+  inversion on exact fractions (:func:`revert_power_series`,
+  :func:`periodic_series_in_delta`), to any order in milliseconds.
 
 References
 ----------
@@ -40,6 +44,7 @@ Oshri, Brau, Diamant, Eqs. (delta-period-final), (p-period-final),
 from __future__ import annotations
 
 import math
+from functools import lru_cache
 
 import mpmath
 import numpy as np
@@ -62,6 +67,13 @@ __all__ = [
     "fold_dtau_dm",
     "newton_periodic_m",
     "newton_fold_y",
+    "newton_periodic_m_mp",
+    "newton_fold_y_mp",
+    "power_series_coefficients",
+    "revert_power_series",
+    "compose_power_series",
+    "series_polynomial",
+    "periodic_series_in_delta",
 ]
 
 
@@ -293,17 +305,17 @@ def fold_dtau_dm(mm, m1):
 _EPS = np.finfo(float).eps
 
 
-def _t_periodic(m, m1):
-    from .numeric import ellipk
+def _periodic_t_dt(m, m1):
+    """t = Delta/L = 2 m R_D/(3K) and dt/dm (:func:`periodic_dtdm`), one R_D and one K per call.
 
-    return 2.0 * m * sc.elliprd(0.0, m1, 1.0) / (3.0 * ellipk(m, m1=m1))
-
-
-def _dt_periodic(m, m1):
-    from .numeric import ellipe, ellipk
-
-    Kv, Ev, rd = ellipk(m, m1=m1), ellipe(m, m1=m1), sc.elliprd(0.0, m1, 1.0)
-    return (m * m1 * rd * rd / 9.0 + Ev * Ev) / (m1 * Kv * Kv)
+    ``E = K - (m/3) R_D`` (DLMF 19.25.1) enters only the derivative, where
+    the subtraction costs at most a factor 2 in relative accuracy (m <= 0.83
+    on the periodic branch), which a Newton step does not feel.
+    """
+    Kv = sc.ellipkm1(m1)
+    rd = sc.elliprd(0.0, m1, 1.0)
+    Ev = Kv - m * rd / 3.0
+    return 2.0 * m * rd / (3.0 * Kv), (m * m1 * rd * rd / 9.0 + Ev * Ev) / (m1 * Kv * Kv)
 
 
 def newton_periodic_m(t, m0):
@@ -313,11 +325,10 @@ def newton_periodic_m(t, m0):
     ----------
     t : ndarray
         Delta/L in [0, 1), where m stays below 0.83 (so m1 = 1 - m is exact
-        enough: no cancellation).
+        enough: no cancellation).  Already validated (a kernel).
     m0 : ndarray
         Start, normally the series k^2(Delta/L) of
-        :func:`asymptotics.periodic.series_in_delta`; safeguarded by
-        bisection on [0, 1).
+        :func:`periodic_series_in_delta`; safeguarded by bisection on [0, 1).
 
     Returns
     -------
@@ -329,31 +340,43 @@ def newton_periodic_m(t, m0):
     m = np.clip(np.asarray(m0, dtype=float) + 0 * t, 0.0, 0.99)
     lo, hi = np.zeros_like(m), np.ones_like(m)
     for _ in range(80):
-        m1 = 1.0 - m
-        f = _t_periodic(m, m1) - t
+        tv, d = _periodic_t_dt(m, 1.0 - m)
+        f = tv - t
         lo = np.where(f < 0, np.maximum(lo, m), lo)
         hi = np.where(f > 0, np.minimum(hi, m), hi)
-        new = m - f / _dt_periodic(m, m1)
+        new = m - f / d
         new = np.where((new <= lo) | (new >= hi), 0.5 * (lo + hi), new)
-        done = np.abs(new - m) <= 2 * _EPS * np.abs(new)
+        # converged: the step is at rounding level, or the residual is (then this step is the last useful one)
+        done = (np.abs(new - m) <= 2 * _EPS * np.abs(new)) | (np.abs(f) <= _EPS * t)
         m = np.where(t == 0, 0.0, new)
         if np.all(done | (t == 0)):
             break
     return m
 
 
-def _tau_fold(m, m1):
-    from .numeric import ellipe, ellipk
+#: d(Delta L/pi^2)/dm through m^3, from the series Delta L/pi^2 = 4 + m^2/8 + m^3/8 + 231 m^4/2048 + ...
+#: of asymptotics.fold.weak_series (Eq. expansion-delta-loc; tested equal in tests/test_codegen.py)
+FOLD_DPRIME_SERIES = (0.0, 1 / 4, 3 / 8, 231 / 512)
 
-    return ellipe(m, m1=m1) * ellipk(m, m1=m1)
 
+def _fold_tau_dtau(m, m1):
+    """tau = E K and d tau/dy = m1 d(E K)/dm, y = -log(m1), with one K and one E (no R_D).
 
-def _dtau_fold_dy(m, m1):
-    # d(EK)/dy = m1 d(EK)/dm with y = -log(m1); fold_dtau_dm times m1.
-    from .numeric import ellipe, ellipk
+    ``d(E K)/dm = (E^2 - m1 K^2)/(2 m m1)`` (DLMF 19.4.1), so
+    ``d tau/dy = (E^2 - m1 K^2)/(2m)``; the difference cancels like 16 eps/m^2
+    relative (E^2 - m1 K^2 ~ pi^2 m^2/32), harmless for a Newton derivative
+    down to m = 1e-3 (3.5e-9); below, ``m1 (pi^2/16) d'(m)`` from the small-m
+    series :data:`FOLD_DPRIME_SERIES` (relative error ~ m^3).  The residual
+    E K - tau is evaluated exactly as it stands, so the root is unaffected.
+    """
+    from .numeric import ellipe_kernel
 
-    Kv, Ev, rd = ellipk(m, m1=m1), ellipe(m, m1=m1), sc.elliprd(0.0, m1, 1.0)
-    return Ev * (Kv - rd / 3.0) / 2.0 - m1 * Kv * rd / 6.0
+    Kv = sc.ellipkm1(m1)
+    Ev = ellipe_kernel(m, m1, Kv)
+    c1, c2, c3 = FOLD_DPRIME_SERIES[1:]
+    series = m1 * (math.pi**2 / 16) * (m * (c1 + m * (c2 + m * c3)))
+    exact = (Ev * Ev - m1 * Kv * Kv) / (2.0 * np.maximum(m, 1e-3))
+    return Ev * Kv, np.where(m < 1e-3, series, exact)
 
 
 def newton_fold_y(tau, y0):
@@ -366,7 +389,7 @@ def newton_fold_y(tau, y0):
     Parameters
     ----------
     tau : ndarray
-        Delta L/16 > pi^2/4.
+        Delta L/16 > pi^2/4.  Already validated (a kernel).
     y0 : ndarray
         Start: from the weak-localization series m = sqrt(8 t) near the
         threshold or from m1 ~ 16 exp(-2 tau) for large tau.
@@ -388,17 +411,212 @@ def newton_fold_y(tau, y0):
     for _ in range(100):
         m1 = np.exp(-y)
         m = -np.expm1(-y)
-        f = _tau_fold(m, m1) - tau
+        tv, d = _fold_tau_dtau(m, m1)
+        f = tv - tau
         lo = np.where(f < 0, np.maximum(lo, y), lo)
         hi = np.where(f > 0, np.minimum(hi, y), hi)
-        d = _dtau_fold_dy(m, m1)
         with np.errstate(divide="ignore", invalid="ignore"):
             new = y - f / d
         bad = ~np.isfinite(new) | (new <= lo) | (new >= hi)
         new = np.where(bad, 0.5 * (lo + hi), new)
-        done = (np.abs(new - y) <= 4 * _EPS * np.abs(new)) | (hi - lo <= 4 * _EPS * hi)
+        # converged: the step or the bracket is at rounding level, or the residual is (near Delta_F,
+        # where d tau/dy -> 0, the residual reaches its rounding floor 2 eps tau long before the step does)
+        done = (np.abs(new - y) <= 4 * _EPS * np.abs(new)) | (hi - lo <= 4 * _EPS * hi) | (np.abs(f) <= 2 * _EPS * tau)
         y = new
         if np.all(done):
             break
     y = np.where(big, 2.0 * (tau_in - math.log(4.0)), y)
     return -np.expm1(-y), np.exp(-y)
+
+
+# --------------------------------------------------------------------------- mpmath Newton kernels
+_GUARD_BITS = 20
+
+
+def newton_periodic_m_mp(t, m0):
+    """Solve 2 (1 - E/K)(m) = t for m with mpmath, at the ambient precision.
+
+    The same iteration as :func:`newton_periodic_m` (R_D-form residual,
+    positive-term derivative), run with ``_GUARD_BITS`` extra bits until the
+    step falls below ``2**-(prec + 10)`` relative; bisection on [0, 1) keeps
+    it in the bracket.  ``m0`` is the series start.  Returns an ``mpf``
+    rounded to the ambient precision.
+    """
+    prec = mpmath.mp.prec
+    with mpmath.workprec(prec + _GUARD_BITS):
+        t = mpmath.mpf(t)
+        if t == 0:
+            return mpmath.mpf(0)
+        m = mpmath.mpf(m0)
+        lo, hi = mpmath.mpf(0), mpmath.mpf(1)
+        if not lo < m < hi:
+            m = min(t, mpmath.mpf("0.5"))
+        tol = mpmath.ldexp(1, -(prec + 10))
+        for _ in range(200):
+            m1 = 1 - m
+            Kv = mpmath.ellipk(m)
+            rd = mpmath.elliprd(0, m1, 1)
+            Ev = Kv - m * rd / 3
+            f = 2 * m * rd / (3 * Kv) - t
+            if f < 0:
+                lo = max(lo, m)
+            elif f > 0:
+                hi = min(hi, m)
+            else:
+                break
+            new = m - f / ((m * m1 * rd**2 / 9 + Ev**2) / (m1 * Kv**2))
+            if not lo < new < hi:
+                new = (lo + hi) / 2
+            step = abs(new - m)
+            m = new
+            if step <= tol * abs(m):
+                break
+    return +m
+
+
+def newton_fold_y_mp(tau, y0):
+    """Solve E(m) K(m) = tau for y = -log(1 - m) with mpmath; returns ``(m, m1)`` at the ambient precision.
+
+    The iteration of :func:`newton_fold_y` with ``_GUARD_BITS`` extra bits
+    and the bracket [0, 2 tau + 2]; no large-tau shortcut (mpmath has the
+    exponent range for any m1).  K and E are evaluated from the exact
+    complement ``m1 = exp(-y)`` (:func:`asymptotics.jacobi.mpmath_ellipk`).
+    """
+    from .jacobi import mpmath_ellipe, mpmath_ellipk
+
+    prec = mpmath.mp.prec
+    with mpmath.workprec(prec + _GUARD_BITS):
+        tau = mpmath.mpf(tau)
+        if tau <= mpmath.pi**2 / 4:  # E K >= pi^2/4: at (a rounded) Delta_F the root is y = 0
+            return mpmath.mpf(0), mpmath.mpf(1)
+        lo, hi = mpmath.mpf(0), 2 * tau + 2
+        y = mpmath.mpf(y0)
+        if not lo < y < hi:
+            y = (lo + hi) / 2
+        tol = mpmath.ldexp(1, -(prec + 10))
+        for _ in range(400):
+            m1 = mpmath.exp(-y)
+            Kv, Ev = mpmath_ellipk(m1=m1), mpmath_ellipe(m1=m1)
+            f = Ev * Kv - tau
+            if f < 0:
+                lo = max(lo, y)
+            elif f > 0:
+                hi = min(hi, y)
+            else:
+                break
+            rd = mpmath.elliprd(0, m1, 1)
+            d = Ev * (Kv - rd / 3) / 2 - m1 * Kv * rd / 6
+            new = y - f / d if d > 0 else (lo + hi) / 2
+            if not lo < new < hi:
+                new = (lo + hi) / 2
+            step = abs(new - y)
+            y = new
+            if step <= tol * abs(y) or hi - lo <= tol * hi:
+                break
+        m, m1 = -mpmath.expm1(-y), mpmath.exp(-y)
+    return +m, +m1
+
+
+# --------------------------------------------------------------------------- truncated power series
+def power_series_coefficients(expr, x, order):
+    """The Taylor coefficients ``[c_0, ..., c_order]`` of ``expr`` about ``x = 0``, as exact fractions.
+
+    Raises ``ArithmeticError`` if a coefficient is not rational (the series
+    of the periodic and fold branches in k^2 and m have rational
+    coefficients: the pi/2 of K and E cancels).
+    """
+    from fractions import Fraction
+
+    ser = sp.expand(sp.series(expr, x, 0, order + 1).removeO())
+    out = []
+    for j in range(order + 1):
+        c = sp.nsimplify(ser.coeff(x, j)) if j else sp.nsimplify(ser.subs(x, 0))
+        if not c.is_Rational:
+            raise ArithmeticError(f"coefficient {j} of the series is not rational: {c}")
+        out.append(Fraction(int(c.p), int(c.q)))
+    return out
+
+
+def _ps_mul(a, b, n):
+    """Product of two coefficient lists, truncated after degree ``n``."""
+    out = [0] * (n + 1)
+    for i, ai in enumerate(a[: n + 1]):
+        if ai:
+            for j, bj in enumerate(b[: n + 1 - i]):
+                out[i + j] += ai * bj
+    return out
+
+
+def _ps_inverse(a, n):
+    """1/a(x) through x^n (requires a[0] != 0), by the recurrence of the Cauchy product."""
+    inv = [0] * (n + 1)
+    inv[0] = 1 / a[0]
+    for k in range(1, n + 1):
+        inv[k] = -sum(a[j] * inv[k - j] for j in range(1, min(k, len(a) - 1) + 1)) / a[0]
+    return inv
+
+
+def revert_power_series(a, n):
+    """Series reversion: for ``t = a_1 x + a_2 x^2 + ...`` the coefficients of ``x = b_1 t + b_2 t^2 + ...``.
+
+    Lagrange inversion with exact fractions: ``b_k = [z^(k-1)] phi(z)^k / k``
+    with ``phi = z/t(z) = 1/(a_1 + a_2 z + ...)`` (DLMF 1.10.13-14),
+    O(n^3) rational operations (through order 12 in milliseconds; the
+    order-by-order ``sympy.solve`` of :func:`asymptotics.periodic.series_in_delta`
+    takes a minute at order 5).  Returns ``[0, b_1, ..., b_n]``.
+
+    Examples
+    --------
+    >>> from fractions import Fraction as F
+    >>> revert_power_series([0, F(1), F(1)], 3)   # t = x + x^2  ->  x = t - t^2 + 2 t^3
+    [0, Fraction(1, 1), Fraction(-1, 1), Fraction(2, 1)]
+    """
+    if a[0] != 0 or a[1] == 0:
+        raise ValueError("revert_power_series needs a_0 = 0 and a_1 != 0")
+    phi = _ps_inverse(list(a[1:]) + [0] * (n + 1), n)
+    out, power = [0], [1] + [0] * n
+    for k in range(1, n + 1):
+        power = _ps_mul(power, phi, n)
+        out.append(power[k - 1] / k)
+    return out
+
+
+def compose_power_series(p, b, n):
+    """``p(b(t))`` through t^n for ``b_0 = 0`` (Horner in truncated arithmetic)."""
+    if b[0] != 0:
+        raise ValueError("compose_power_series needs b_0 = 0")
+    out = [0] * (n + 1)
+    for c in reversed(p[: n + 1]):
+        out = _ps_mul(out, b, n)
+        out[0] += c
+    return out
+
+
+def series_polynomial(coeffs, x):
+    """The SymPy polynomial ``sum c_j x^j`` of a coefficient list (fractions -> Rationals)."""
+    return sum(sp.Rational(c.numerator, c.denominator) * x**j if hasattr(c, "numerator") else sp.sympify(c) * x**j
+               for j, c in enumerate(coeffs))
+
+
+@lru_cache(maxsize=None)
+def periodic_series_in_delta(order: int) -> dict:
+    """k^2 and P (L = N pi) as series in delta = Delta/L through delta**order, by fast reversion.
+
+    The same content as :func:`asymptotics.periodic.series_in_delta` (equal
+    coefficient by coefficient, tested), but by :func:`revert_power_series`
+    and :func:`compose_power_series` on exact fractions: the series of
+    Delta/L and P in x = k^2 come from SymPy (``series`` of the derived
+    expressions, Eqs. delta-period-final and p-period-final), everything
+    after is rational arithmetic.  Returns ``{"k2": ..., "P": ...}`` as
+    polynomials in :data:`asymptotics.periodic.delta_ratio`.
+    """
+    from . import model, periodic
+
+    b = periodic.derive()
+    x = sp.Symbol("x", positive=True)
+    t_x = power_series_coefficients((b.Delta / model.L).subs(periodic.k, sp.sqrt(x)), x, order)
+    P_x = power_series_coefficients(b.P_commensurate.subs(periodic.k, sp.sqrt(x)), x, order)
+    x_t = revert_power_series(t_x, order)
+    P_t = compose_power_series(P_x, x_t, order)
+    d = periodic.delta_ratio
+    return {"k2": series_polynomial(x_t, d), "P": series_polynomial(P_t, d)}

@@ -136,3 +136,78 @@ def test_inversion_derivatives():
     d2 = rewrites.fold_dtau_dm(m, 1 - m).rewrite(K)
     assert sp.simplify(d2 - sp.diff(E(m) * K(m), m)) == 0
     _numeric_equal(d2, sp.diff(E(m) * K(m), m), [m])
+
+
+# --------------------------------------------------------------------------- every generated expression rewrites back
+def test_generated_expressions_rewrite_back_to_the_derivation():
+    # R_D -> (K - E), K - pi/2 -> K, m1 -> 1 - m (or 1 - k^2), cheaper arithmetic form -> the derived one
+    checked = []
+    for fname, (_, specs, _) in codegen.modules().items():
+        for spc in specs:
+            if spc.origin is None:
+                continue
+            back = codegen._full_expr(spc).rewrite(K).subs(spc.back)
+            assert sp.simplify(back - spc.origin) == 0, (fname, spc.name, spc.expr, spc.origin)
+            checked.append(spc.name)
+    assert {"fold_P_of_m", "fold_delta_of_m", "periodic_delta_over_L_of_k", "periodic_two_minus_P_commensurate_of_k",
+            "landau_energy_of_m"} <= set(checked)
+
+
+def test_cheap_form_keeps_the_complement_and_the_value():
+    x = codegen.m1
+    e = 2 + 16 * codegen.m * K(1 - x) ** 2 / codegen.L**2 - 32 * K(1 - x) ** 2 / codegen.L**2
+    c = codegen.cheap_form(e)
+    assert sp.count_ops(c) < sp.count_ops(e) and c.has(K(1 - x))
+    assert sp.simplify(c - e) == 0
+
+
+# --------------------------------------------------------------------------- fast series reversion
+def test_fast_reversion_equals_the_order_by_order_solve():
+    # rewrites.periodic_series_in_delta (Lagrange inversion on fractions) against periodic.series_in_delta
+    # (sympy.solve order by order), exactly, through delta^3
+    fast = rewrites.periodic_series_in_delta(3)
+    slow = periodic.series_in_delta(3)
+    assert sp.expand(fast["k2"] - slow["k2"]) == 0
+    assert sp.expand(fast["P"] - slow["P"]) == 0
+
+
+def test_fast_reversion_inverts_the_derived_series():
+    # Delta/L(k^2(delta)) = delta + O(delta^11), with the series of the derived Delta/L taken by SymPy
+    order = 10
+    d = periodic.delta_ratio
+    x = sp.Symbol("x", positive=True)
+    k2 = sp.Poly(rewrites.periodic_series_in_delta(order)["k2"], d)
+    dl = sp.series((periodic.derive().Delta / periodic.model.L).subs(periodic.k, sp.sqrt(x)), x, 0, order + 1).removeO()
+    comp = sp.Poly(dl, x).compose(k2)  # exact polynomial composition, degree order^2
+    assert [comp.coeff_monomial(d**j) for j in range(order + 1)] == [0, 1] + [0] * (order - 1)
+
+
+def test_revert_compose_small_cases():
+    from fractions import Fraction as Fr
+
+    # t = x/(1 - x) = x + x^2 + ...  <=>  x = t/(1 + t) = t - t^2 + t^3 - ...
+    b = rewrites.revert_power_series([0] + [Fr(1)] * 6, 6)
+    assert b == [0, 1, -1, 1, -1, 1, -1]
+    assert rewrites.compose_power_series([0] + [Fr(1)] * 6, b, 6) == [0, 1, 0, 0, 0, 0, 0]
+    with pytest.raises(ValueError):
+        rewrites.revert_power_series([1, 1], 2)
+
+
+def test_fold_weak_series_equals_weak_elimination():
+    # codegen.fold_weak_series (rational reversion in rho = sqrt(8 t)) against fold.weak_elimination (sympy.solve)
+    from asymptotics import fold
+
+    fast = codegen.fold_weak_series(3)
+    slow = fold.weak_elimination(3)
+    assert sp.expand(sp.series(fast["m_of_r"] - slow["m_of_r"], fold.r, 0, 4).removeO()) == 0
+    diff = sp.expand(fast["p_of_t"] - slow["p_of_t"])
+    assert all(diff.coeff(fold.t, j) == 0 for j in range(2)) and diff.subs(fold.t, 0) == 0
+
+
+def test_fold_newton_derivative_series_is_the_derived_one():
+    # rewrites.FOLD_DPRIME_SERIES are the coefficients of d/dm (Delta L/pi^2) from fold.weak_series
+    from asymptotics import fold
+
+    d = sp.diff(fold.weak_series(4)["Delta"], fold.m)
+    want = [d.coeff(fold.m, j) if j else d.subs(fold.m, 0) for j in range(4)]
+    assert [sp.Rational(x).limit_denominator(10**6) for x in rewrites.FOLD_DPRIME_SERIES] == want

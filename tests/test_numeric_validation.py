@@ -108,3 +108,50 @@ def test_m1_takes_precedence_over_m():
     assert nm.ellipj(2.0, 0.3, m1=1e-20) == nm.ellipj(2.0, m1=1e-20)
     assert nm.ellipk(0.3, m1=1e-20) == nm.ellipk(m1=1e-20)
     assert nm.ellipeinc(2.0, 0.3, m1=1e-20) == nm.ellipeinc(2.0, m1=1e-20)
+
+
+# --------------------------------------------------------------------------- the fast checks of the generated code
+from asymptotics._validate import check_interval, checked, checked_parameter
+
+
+@pytest.mark.parametrize("bad", [NAN, INF, -INF, -0.5, 2.0])
+@pytest.mark.parametrize("shape", ["scalar", "array"])
+def test_checked_rejects_with_name_and_range(bad, shape):
+    value = bad if shape == "scalar" else np.array([0.5, 0.25, bad, 0.75])
+    with pytest.raises(ValueError) as info:
+        checked("m1", value, 0.0, 1.0, lo_open=True)
+    msg = str(info.value)
+    assert msg.startswith("m1 must") and "(0.0, 1.0]" in msg and repr(float(bad)) in msg
+
+
+def test_checked_returns_float_arrays_and_accepts_edges():
+    out = checked("L", [1, 2, 3], 0.0, None, lo_open=True)
+    assert out.dtype == np.float64 and out.shape == (3,)
+    assert checked("s", np.zeros((0,))).size == 0
+    assert checked("m", 0.0, 0.0, 1.0, hi_open=True).shape == ()
+    with pytest.raises(ValueError, match=r"m must lie in \[0.0, 1.0\)"):
+        checked("m", 1.0, 0.0, 1.0, hi_open=True)
+
+
+def test_checked_parameter_contract():
+    # the one given is exact, the other is 1 - x; the smaller of the two is always exact (Sterbenz)
+    m, m1 = checked_parameter(None, np.array([1e-300, 0.25, 1.0]))
+    assert m1[0] == 1e-300 and m[0] == 1.0 and m[1] == 0.75 and m[2] == 0.0
+    m, m1 = checked_parameter(np.array([1e-12, 0.75]), None)
+    assert m[0] == 1e-12 and m1[1] == 0.25
+    with pytest.raises(ValueError, match=r"m1 must lie in \(0.0, 1.0\)"):
+        checked_parameter(None, 1.0, open_zero=True)
+    with pytest.raises(ValueError, match="give the parameter m"):
+        checked_parameter(None, None)
+
+
+def test_check_interval_compares_mpmath_numbers_at_their_precision():
+    import mpmath
+
+    with mpmath.workdps(30):
+        tiny = mpmath.mpf("1e-400")  # a float would be 0
+        assert check_interval("m1", tiny, 0.0, 1.0, lo_open=True) is tiny
+        with pytest.raises(ValueError, match="m1 must lie in"):
+            check_interval("m1", -tiny, 0.0, 1.0, lo_open=True)
+        with pytest.raises(ValueError, match="finite"):
+            check_interval("m1", mpmath.inf, 0.0, 1.0)

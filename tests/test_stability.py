@@ -33,15 +33,77 @@ def test_full_problem_odd_null_mode_converges_to_envelope_threshold():
     assert gaps[1] < gaps[0] / 3  # eps^2 ~ 1/N^2: halving 1/N quarters the gap
 
 
-def test_verdict_flips_if_the_odd_mode_came_second(monkeypatch):
+def test_verdict_flips_if_the_odd_mode_came_second():
     c = REGISTRY["text:wrinkles-stable-below-DeltaF"]
-    assert c.check(Context()).verdict == "wrong"
-    real = sec_stability.null_mode_eps
-    # an altered full-problem answer in which the odd mode sits above the even one
-    monkeypatch.setattr(sec_stability, "null_mode_eps", lambda N, parity: real(N, "even") * (1.5 if parity == "odd" else 1.0))
-    assert c.check(Context()).verdict == "holds-at-leading-order"
+    base = Context()
+    assert c.run(base).verdict == "wrong"
+
+    class Altered(Context):
+        """An altered full-problem answer in which the odd mode sits above the even one."""
+
+        def null_mode(self, N, parity="even"):
+            d = dict(base.null_mode(N, "even"))  # the first run's (cached) modes
+            if parity == "odd":
+                d["eps"] *= 1.5
+            return d
+
+    assert c.run(Altered()).verdict == "holds-at-leading-order"
 
 
 def test_bad_parity_is_refused():
     with pytest.raises(ValueError, match="parity"):
         null_mode_eps(21, "sideways")
+
+
+# --------------------------------------------------------------------------- the second variation itself (verify.bvp.stability)
+# Reference: at the flat state (phi = h = Q = 0) and fixed load the form is int (v''^2 + v^2 - P v'^2)
+# over v = dh with v(+-L/2) = 0 (v'' = 0 natural), mass int v'^2; its eigenfunctions are
+# sin(j pi (s + L/2)/L), with eigenvalues q_j^2 + 1/q_j^2 - P, q_j = j pi/L: closed form.
+
+
+@pytest.mark.parametrize("M, p", [(1, 90), (4, 30)])
+def test_flat_state_eigenvalues_at_fixed_load_are_the_sine_modes(M, p):
+    import numpy as np
+
+    from tests.tolerances import report_bad, tol
+    from verify.bvp.collocation import Solution, grid
+    from verify.bvp.stability import eigenvalues
+
+    L = 7 * math.pi
+    g = grid(L, p, M)
+    P = 2.0
+    x = np.zeros(3 * (g.N + 1) + 1)
+    x[-1] = P
+    got = eigenvalues(Solution(g, x, 0.0), fixed="load", count=6)
+    q = np.arange(1, 40) * math.pi / L
+    want = np.sort(q**2 + 1 / q**2 - P)[:6]
+    rtol, atol = tol("eigenvalue", "second-variation")
+    assert np.allclose(got, want, rtol=rtol, atol=atol), report_bad({"j": np.arange(6)}, got, want, rtol, atol)
+
+
+def test_second_variation_converges_spectrally():
+    # the lowest eigenvalues at a wrinkle between the two singular points, on four unrelated grids
+    import numpy as np
+
+    from tests.tolerances import tol
+    from verify.bvp.collocation import grid, newton, periodic_guess
+    from verify.bvp.stability import eigenvalues
+
+    L = 7 * math.pi
+    D = 0.2 * 2 * math.pi
+    evs = []
+    for M, p in [(1, 100), (2, 60), (4, 40), (8, 24)]:
+        g = grid(L, p, M)
+        evs.append(eigenvalues(newton(g, periodic_guess(g, D, 7), D), count=3))
+    evs = np.array(evs)
+    _, atol = tol("eigenvalue", "second-variation")
+    assert np.max(np.abs(evs - evs[0])) <= atol, evs
+
+
+def test_negative_mode_between_the_points_is_odd():
+    from verify.bvp.collocation import solve
+    from verify.bvp.stability import index
+
+    L = 7 * math.pi
+    s = solve(L, 0.15 * 2 * math.pi, N=120, n=7)  # between Delta/lambda = 0.0712 and 0.2829
+    assert index(s, by_parity=True) == {"even": 0, "odd": 1, "mixed": 0}

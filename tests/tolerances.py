@@ -39,7 +39,7 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     # sn, cn (measured 2.1e-19: long-double K error times the number of periods).
     ("jacobi", "mpmath40", "float64"): (4 * EPS, 1.6e-18, "measured 0.9 eps; 2.1e-19 per unit argument"),
     # K, E, F(phi), E(phi) against mpmath at 40 digits, m1 in [1e-300, 1], |phi| <= 1e3:
-    # measured 0.5 eps (K), 2.6 eps (E), 1.8 eps (F), 3.7 eps (E(phi)).
+    # measured 0.5 eps (K), 1.4 eps (E, by numeric.ellipe_kernel), 1.8 eps (F), 3.7 eps (E(phi)).
     ("ellint", "mpmath40", "float64"): (8 * EPS, 0.0, "measured <= 3.7 eps"),
     # Legendre relation, per unit of 1 + K + K' (its terms grow like K): measured 2.2 eps.
     ("ellint", "legendre", "float64"): (0.0, 8 * EPS, "measured 2.2 eps per unit K"),
@@ -52,19 +52,28 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     ("k(Delta)", "periodic", "float64"): (5 * EPS, 0.0, "Newton on m; measured 1.4 eps"),
     ("P", "periodic", "float64"): (5 * EPS, 0.0, "measured 1.4 eps"),
     # --- generated float64 code (asymptotics/_generated), tests/test_generated_properties.py ---
-    # Against 40-digit mpmath references, 300 log-uniform samples plus the pinned edges
-    # (Delta/L 1e-16..1/9, m 1e-12..1-1e-15 via m1, L/lambda 2..1e4); where a condition number
-    # kappa is stated in the test the bound is rtol * kappa and the measured value is err/(eps kappa).
-    ("Delta/L", "periodic", "generated"): (5 * EPS, 0.0, "R_D form; measured 1.5 eps"),
-    ("k(Delta)", "periodic", "generated"): (5 * EPS, 0.0, "Newton from the series; measured 1.1 eps"),
-    ("P", "periodic", "generated"): (6 * EPS, 0.0, "times kappa; measured 1.95 eps kappa"),
-    ("2-P", "periodic", "generated"): (6 * EPS, 0.0, "K - pi/2 form, times kappa; measured 1.95 eps kappa"),
+    # Against mpmath references certified at 40 and 60 digits, 2000 log-uniform samples per test
+    # (HYPOTHESIS_PROFILE=long) plus the pinned edges (Delta/L 1e-16..1/9, m 1e-12..1-1e-15 via m1,
+    # L/lambda 2..1e4); where a condition number kappa is stated in the test the bound is rtol * kappa
+    # and the measured value is err/(eps kappa).
+    ("Delta/L", "periodic", "generated"): (5 * EPS, 0.0, "R_D form; measured 2.4 eps"),
+    ("k(Delta)", "periodic", "generated"): (5 * EPS, 0.0, "Newton from the series; measured 1.3 eps"),
+    ("P", "periodic", "generated"): (6 * EPS, 0.0, "times kappa; measured 3.3 eps kappa"),
+    ("2-P", "periodic", "generated"): (6 * EPS, 0.0, "K - pi/2 form, times kappa; measured 2.9 eps kappa"),
     ("P(Delta)", "periodic", "generated"): (6 * EPS, 0.0, "k(Delta) then P; measured 1.5 eps"),
-    ("profile", "periodic", "generated"): (4 * EPS, 4 * EPS, "atol per unit A (1 + |u|); measured 1.2 eps"),
-    ("fold P", "fold", "generated"): (4 * EPS, 0.0, "times kappa; measured 1.06 eps kappa"),
-    ("fold Delta", "fold", "generated"): (8 * EPS, 0.0, "Delta and xi; measured 2.9 eps"),
-    ("profile", "fold", "generated"): (4 * EPS, 4 * EPS, "atol per unit A0 (1 + K); measured 0.45 eps"),
-    ("fold m(Delta)", "fold", "generated"): (8 * EPS, 0.0, "times (1 + kappa); measured 2.2 eps (1 + kappa)"),
+    ("profile", "periodic", "generated"): (4 * EPS, 4 * EPS, "atol per unit A (1 + |u|); measured 1.4 eps"),
+    ("fold P", "fold", "generated"): (4 * EPS, 0.0, "times kappa; measured 2.2 eps kappa"),
+    ("fold Delta", "fold", "generated"): (8 * EPS, 0.0, "Delta and xi; measured 1.7 eps (E by ellipe_kernel)"),
+    ("profile", "fold", "generated"): (4 * EPS, 4 * EPS, "atol per unit A0 (1 + K); measured 0.4 eps"),
+    ("fold m(Delta)", "fold", "generated"): (8 * EPS, 0.0, "times (1 + kappa); measured 2.7 eps (1 + kappa)"),
+    # The generated mpmath modules at 30 digits against references certified at 50 and 70 digits:
+    # forward quantities (times 1 + kappa where stated) and the two inversions.
+    ("forward", "any", "mp30"): (1e-28, 0.0, "30-digit evaluation, 2 digits margin; measured 3.1e-31"),
+    ("k(Delta)", "periodic", "mp30"): (1e-28, 0.0, "Newton to 2^-(prec+10); measured 1.3e-31"),
+    ("fold m(Delta)", "fold", "mp30"): (1e-28, 0.0, "times (1 + kappa); measured 1.4e-31 (1 + kappa)"),
+    # The exact Landau energy in float64 (limits_f64.landau_energy_of_m) against quadrature of the
+    # envelope energy: bound rtol * kappa, kappa = sum|terms|/|Delta G| of the formula (~1/m^2 at small m).
+    ("Delta G", "landau", "generated"): (4 * EPS, 0.0, "times kappa; measured 0.67 eps kappa"),
     # --- the full hinged problem by Chebyshev collocation (verify.bvp.collocation) ---
     # P, Delta and max|h| against the exact periodic branch (asymptotics.wrinkle), L = 7 pi,
     # N = 100 and L = 11 pi, N = 140, Delta below the first singular point: measured worst
@@ -75,6 +84,25 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     # The first singular point against the independent shooting of verify.references.stability
     # (DOP853 at rtol 1e-12): Delta/lambda measured to agree to 1.7e-13 relative (N = 7).
     ("Delta_singular", "collocation", "float64"): (1e-9, 0.0, "shooting at rtol 1e-12; measured 1.7e-13"),
+    # L/lambda = 50 on 50 elements of degree 24: h against the exact state, relative to the amplitude,
+    # measured 1.5e-12 and 5.9e-12 (Delta = 0.3, 0.9 lambda^2/(4L)); the floor grows with the degree.
+    ("h/A", "collocation-long", "float64"): (5e-11, 0.0, "measured 5.9e-12; D^2 round-off floor"),
+    # A branch point of the continued class itself (the symmetric fold on the symmetric branch): the
+    # corrector is singular there too and the points it accepts are off by ~1e-8, so the located Delta
+    # is good to ~1e-9 (measured 9.2e-10 worst over five grids at L = 7 pi, 1e-12 on others).
+    ("Delta_singular", "collocation-class-branch", "float64"): (5e-9, 0.0, "measured 9.2e-10 worst"),
+    # Eigenvalues of the discretised second variation (verify.bvp.stability): Gauss quadrature exact
+    # for the products and exact integration of dh, so spectral: against the flat state's sine modes
+    # and across grids measured <= 2e-11 (L = 7 pi); 1e-9 leaves a margin of 50.
+    ("eigenvalue", "second-variation", "float64"): (0.0, 1e-9, "measured 2e-11; spectral"),
+    # The exact singular points (verify.references.singular, 30 certified digits) against the collocation
+    # solver's own (float64): its continuation located them within 2.3e-11 .. 1.6e-9 (first points of
+    # L/lambda = 4, 3.5, 3.25, from Delta ~ 0) and 6.3e-9 (the even point of 3.5); the tests interpolate
+    # the zero of the solver's eigenvalue nearest 0 between Delta (1 -+ 3e-5) (N = 100).
+    ("Delta_singular", "exact-vs-collocation", "float64"): (5e-8, 0.0, "solver's singular point; measured 6.3e-9"),
+    # Against the fixed-load shooting of verify.references.stability (DOP853, rtol 1e-12, Brent xtol 1e-15):
+    # the modulus k measured to agree to 3.2e-13 relative (N = 7, 11, odd and even modes).
+    ("k_singular", "exact-vs-shooting", "float64"): (1e-10, 0.0, "DOP853 rtol 1e-12; measured 3.2e-13"),
 }
 
 

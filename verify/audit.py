@@ -67,7 +67,7 @@ def run_checks(claims, ctx: Context | None = None, progress: bool = True) -> lis
             entry.update(verdict="pending", derived="", evidence={"pending_on_issue": c.pending_issue})
         else:
             try:
-                out = c.check(ctx)
+                out = c.run(ctx)
                 entry.update(verdict=out.verdict, derived=out.derived, evidence=_jsonable(out.evidence))
                 if out.corrected:
                     entry["corrected"] = out.corrected

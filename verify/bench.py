@@ -2,31 +2,42 @@
 
 ``python -m verify bench [--json] [--out DIR] [--quick]``
 
-For each quantity the methods are: truncated series at each order, the
-generated float64 code (:mod:`asymptotics._generated`), the hand-written
-float64 module :mod:`asymptotics.wrinkle`, a naive SciPy formula, mpmath at
-several precisions, python-flint Arb (``acb.elliptic_k``/``elliptic_e``, the
-ball's midpoint) and the asymptotic formula where there is one.  Each method
-is timed on the fixed sample (vectorized where the method is; scalar loops
-for mpmath and Arb) with ``time.perf_counter``, repeated, median, divided by
-the number of points; its error is the maximum relative error against a
-50-digit mpmath reference (mpmath's own ellipk/ellipe/findroot evaluating the
-defining formulas) over the same sample, which includes the hard edges
-(Delta/L = 1e-16 and 1/9, m = 1e-12, m1 = 1e-15, L/lambda = 2 and 1e4).
+For each quantity the methods are, where the toolkit has them: the truncated
+series at each order, the generated float64 code and the generated mpmath
+code (:mod:`asymptotics._generated`) at several precisions, the hand-written
+float64 module :mod:`asymptotics.wrinkle`, a naive SciPy formula, mpmath
+evaluating the defining formula at several precisions, python-flint Arb
+(``acb.elliptic_k``/``elliptic_e``, the ball's midpoint), the boundary-value
+solver :func:`verify.bvp.collocation.solve` at several resolutions, and the
+asymptotic formula against the exact one.  Each method is timed on the fixed
+sample (vectorized where the method is, on the sample repeated to about 2e4
+points so that the Python call overhead does not dominate; scalar loops for
+mpmath, Arb and the solver) with ``time.perf_counter``, repeated, minimum,
+divided by the number of points; its error is the maximum relative error against a 50-digit mpmath
+reference (mpmath's own ellipk/ellipe/ellipfun/findroot/quad evaluating the
+defining formulas, with guard digits where they cancel) over the same
+sample, which includes the hard edges (Delta/L = 1e-16 and 1/9, k = 1e-8 and
+0.999, m = 1e-12, m1 = 1e-15, L/lambda = 2 and 1e4).  For the profiles,
+which cross zero, the error is relative to the amplitude.
+
+Also measured in the same run: the time of each generated float64 function
+over the bare SciPy special-function calls its expression needs (the minimal
+set of ``scipy.special`` calls of the same expression, on the same arrays;
+where SciPy's minimal set is inaccurate, the accurate minimal set is given
+too), with calls interleaved and the minimum over repeats taken, so that the
+load of a shared machine cancels; and the generated float64 code's error at
+each hard edge.
 
 Written to the output folder (default ``report/bench/``): ``bench.md`` (the
-table and the ratio of the generated code's time to the bare SciPy
-special-function calls it needs, measured in the same run), ``bench.json``
-and ``pareto.png`` (log-log time against error).  ``--json`` prints the list
-of ``{quantity, method, seconds_per_eval, max_rel_error, n_points}`` to
-standard output.
+tables), ``bench.json`` and ``pareto.png`` (log-log time against error, one
+panel per quantity).  ``--json`` prints the list of ``{quantity, method,
+seconds_per_eval, max_rel_error, n_points}`` to standard output.
 """
 
 from __future__ import annotations
 
 import json
 import math
-import statistics
 import sys
 import time
 from pathlib import Path
@@ -35,10 +46,13 @@ import mpmath
 import numpy as np
 from scipy import special as sc
 
-__all__ = ["add_parser", "main", "run"]
+__all__ = ["add_parser", "main", "run", "KEYS"]
 
 REF_DPS = 50
 TWO_PI = 2 * math.pi
+#: keys of every JSON row
+KEYS = ("quantity", "method", "seconds_per_eval", "max_rel_error", "n_points")
+L_PERIODIC = 7 * math.pi  # L/lambda = 3.5, N = 7 (the paper's Fig. 2)
 
 
 def add_parser(subparsers):
@@ -46,12 +60,13 @@ def add_parser(subparsers):
     b = subparsers.add_parser("bench", help="speed against error of every evaluation method")
     b.add_argument("--json", action="store_true", help="print the results as JSON to standard output")
     b.add_argument("--out", default="report/bench", help="output folder (default: report/bench/)")
-    b.add_argument("--quick", action="store_true", help="small samples and few repeats (< 30 s)")
+    b.add_argument("--quick", action="store_true", help="small samples and few repeats (for tests)")
     return b
 
 
-# --------------------------------------------------------------------------- samples and references
+# --------------------------------------------------------------------------- samples
 def _samples(n):
+    """The fixed samples, hard edges included (each list ends with its edges)."""
     k = np.concatenate([np.logspace(-8, math.log10(0.999), n), [1e-8, 0.999, math.sqrt(0.5)]])
     t = np.concatenate([np.logspace(-16, math.log10(1 / 9), n), [1e-16, 1 / 9]])
     # fold branch: small m passed as m (1e-12 .. 0.5), m near 1 passed as m1 (1e-15 .. 0.5)
@@ -60,47 +75,177 @@ def _samples(n):
     Lr = np.exp(np.linspace(math.log(2), math.log(1e4), ms.size + m1b.size))
     Lr[[0, -1, ms.size - 1]] = [2.0, 1e4, 2.0]
     L = TWO_PI * Lr
+    # small-m samples for the series (m <= 0.1)
+    msm = np.concatenate([np.logspace(-12, -1, n // 2), [1e-12, 0.1]])
+    Lsm = TWO_PI * np.exp(np.linspace(math.log(2), math.log(1e4), msm.size))
+    # near Delta_F: t = L (Delta - Delta_F)/pi^2 in [1e-8, 0.05]
+    tw = np.concatenate([np.logspace(-8, math.log10(0.05), n // 2), [1e-8, 0.05]])
+    Lw = TWO_PI * np.exp(np.linspace(math.log(2), math.log(1e4), tw.size))
     m1_K = np.concatenate([np.logspace(-15, -1, n), [1e-15]])
-    return {"k": k, "t": t, "ms": ms, "m1b": m1b, "Ls": L[: ms.size], "Lb": L[ms.size:], "m1_K": m1_K}
+    # Landau: m in [1e-4, 0.999], tau in [1, 30] (tau_F = 8.886)
+    nl = max(8, n // 8)
+    ml = np.concatenate([np.logspace(-4, math.log10(0.999), nl), [0.999]])
+    taul = np.exp(np.linspace(0.0, math.log(30.0), ml.size))
+    # profiles: s across the sheet
+    sp_ = np.linspace(-0.5, 0.5, n // 2)
+    return {"k": k, "t": t, "ms": ms, "m1b": m1b, "Ls": L[: ms.size], "Lb": L[ms.size:], "msm": msm, "Lsm": Lsm,
+            "tw": tw, "Lw": Lw, "m1_K": m1_K, "ml": ml, "taul": taul, "sfrac": sp_}
+
+
+def _derived(S):
+    """Add the point sets that need mpmath to build (once, before any tiling)."""
+    S = dict(S)
+    S["DL"] = np.array(_fold_delta_points(S))
+    S["W"] = np.array(_weak_points(S))
+    hp = _profile_points(S, "periodic")
+    S["hp_s"], S["hp_k"] = np.array([x[0] for x in hp]), np.array([x[1] for x in hp])
+    hf = _profile_points(S, "fold")
+    S["hf_s"] = np.array([x[0] for x in hf])
+    S["hf_v"] = np.array([x[1][1] for x in hf])
+    S["hf_isM"] = np.array([x[1][0] == "m" for x in hf])
+    S["hf_L"] = hf[0][2]
+    return S
+
+
+def _tiled(S, reps):
+    """Every sample array repeated ``reps`` times (pairings kept), for timing the vectorized methods."""
+    return {k: (np.tile(v, reps) if isinstance(v, np.ndarray) else v) for k, v in S.items()}
 
 
 def _mp(x):
-    return mpmath.mpf(float(x))
+    return x if isinstance(x, mpmath.mpf) else mpmath.mpf(float(x))
 
 
 def _fold_points(S):
-    """(exact parameter m, L) of the fold sample: small m as given, then 1 - m1 (exact at 50 digits)."""
+    """(exact parameter m, L) of the fold sample: small m as given, then 1 - m1 (exact at the working precision)."""
     return [(_mp(x), _mp(L)) for x, L in zip(S["ms"], S["Ls"])] + [(1 - _mp(q), _mp(L)) for q, L in zip(S["m1b"], S["Lb"])]
 
 
-def _references(S):
+def _mp_m_of_t(t):
+    t = _mp(t)
+    if t == 0:
+        return mpmath.mpf(0)
+    return mpmath.findroot(lambda x: 2 * (1 - mpmath.ellipe(x) / mpmath.ellipk(x)) - t, t)
+
+
+def _mp_P_of_t(t):
+    mv = _mp_m_of_t(t)
+    x2 = (2 * mpmath.ellipk(mv) / mpmath.pi) ** 2
+    return x2 + (1 - 2 * mv) / x2
+
+
+def _mp_y_of_tau(tau):
+    if tau <= mpmath.pi**2 / 4:  # at or below the threshold (a rounded Delta_F): m = 0
+        return mpmath.mpf(0)
+
+    def ek(y):
+        return mpmath.ellipe(-mpmath.expm1(-y)) * mpmath.ellipk(-mpmath.expm1(-y))
+
+    y = mpmath.findroot(lambda y: ek(y) - tau, (mpmath.mpf(10) ** -40, 2 * tau + 2), solver="illinois", verify=False)
+    return mpmath.findroot(lambda y: ek(y) - tau, y, verify=False)
+
+
+def _mp_landau(mm, tau):
+    """Delta G = 32 tau (G_env - tau/4) by quadrature of the envelope energy of Eq. (H1star), one period."""
+    mm, tau = _mp(mm), _mp(tau)
+    Kv, A2, m1 = mpmath.ellipk(mm), 4 / (2 - mm), 1 - mm
+
+    def g(u):
+        d2 = mpmath.ellipfun("dn", u, m=mm) ** 2
+        return A2 * (2 * Kv / tau) ** 2 * (1 - d2) * (d2 - m1) + A2 * d2 / 4 - A2**2 * d2**2 / 16
+
+    return 32 * tau * (tau / Kv * mpmath.quad(g, [0, Kv]) - tau / 4)
+
+
+def _fold_delta_points(S):
+    """(Delta, L) floats of the fold sample: Delta rounded from the exact branch, at least the float Delta_F.
+
+    Below m ~ 1e-8, Delta - Delta_F ~ Delta_F m^2/32 is lost in the rounding of Delta: those points sit at
+    Delta_F (m = 0 in the inversion, whose condition number is 1/m^2 there).
+    """
+    out = []
+    with mpmath.workdps(REF_DPS):
+        for mm, L in _fold_points(S):
+            D = float(16 * mpmath.ellipe(mm) * mpmath.ellipk(mm) / L)
+            out.append((max(D, 4 * math.pi**2 / float(L)), float(L)))
+    return out
+
+
+def _weak_points(S):
+    return [(4 * math.pi**2 / L * (1 + t / 4), L) for t, L in zip(S["tw"], S["Lw"])]
+
+
+def _profile_points(S, which):
+    if which == "periodic":
+        ks = np.array([1e-8, 1e-3, 0.3, 0.9, 0.999])
+        return [(f * L_PERIODIC, k) for k in ks for f in S["sfrac"]]
+    pars = [("m", 1e-12), ("m", 0.3), ("m1", 0.3), ("m1", 1e-8), ("m1", 1e-15)]
+    L = TWO_PI * 20.0
+    return [(f * L, p, L) for p in pars for f in S["sfrac"]]
+
+
+def _references(S, quick):
     R = {}
     with mpmath.workdps(REF_DPS):
-        R["dl"] = [2 * (1 - mpmath.ellipe(_mp(k) ** 2) / mpmath.ellipk(_mp(k) ** 2)) for k in S["k"]]
-        pd = []
-        for t in S["t"]:
-            with mpmath.workdps(REF_DPS + 20):
-                tt = _mp(t)
-                mv = mpmath.findroot(lambda x: 2 * (1 - mpmath.ellipe(x) / mpmath.ellipk(x)) - tt, tt)
-                x2 = (2 * mpmath.ellipk(mv) / mpmath.pi) ** 2
-                pd.append(x2 + (1 - 2 * mv) / x2)
-        R["pd"] = pd
+        R["dl"] = []
+        for k in S["k"]:
+            with mpmath.extradps(int(-2 * math.log10(k)) + 5):  # 1 - E/K cancels log10(1/k^2) digits
+                R["dl"].append(+(2 * (1 - mpmath.ellipe(_mp(k) ** 2) / mpmath.ellipk(_mp(k) ** 2))))
+        with mpmath.extradps(20):
+            R["pd"] = [+_mp_P_of_t(t) for t in S["t"]]
         fp, fd = [], []
         for mm, L in _fold_points(S):
             Kv, Ev = mpmath.ellipk(mm), mpmath.ellipe(mm)
             fp.append(2 - 16 * (2 - mm) * Kv**2 / L**2)
             fd.append(16 * Ev * Kv / L)
         R["fp"], R["fd"] = fp, fd
+        R["fps"], R["fds"] = [], []
+        for mm, L in zip(S["msm"], S["Lsm"]):
+            mm, L = _mp(mm), _mp(L)
+            Kv, Ev = mpmath.ellipk(mm), mpmath.ellipe(mm)
+            R["fps"].append(2 - 16 * (2 - mm) * Kv**2 / L**2)
+            R["fds"].append(16 * Ev * Kv / L)
+        R["fpD"] = []
+        with mpmath.extradps(20):
+            for D, L in _fold_delta_points(S):
+                mm = -mpmath.expm1(-_mp_y_of_tau(_mp(D) * _mp(L) / 16))
+                R["fpD"].append(+(2 - 16 * (2 - mm) * mpmath.ellipk(mm) ** 2 / _mp(L) ** 2))
+            R["fpW"] = []
+            for D, L in _weak_points(S):
+                mm = -mpmath.expm1(-_mp_y_of_tau(_mp(D) * _mp(L) / 16))
+                R["fpW"].append(+(2 - 16 * (2 - mm) * mpmath.ellipk(mm) ** 2 / _mp(L) ** 2))
         R["K1"] = [mpmath.ellipk(1 - _mp(q)) for q in S["m1_K"]]
+        R["bvp"] = [+_mp_P_of_t(t) for t in _bvp_t()]
+        R["hp"] = [(-(2 * k / (2 * 7 * mpmath.ellipk(_mp(k) ** 2) / _mp(L_PERIODIC)))
+                    * mpmath.ellipfun("cn", 2 * 7 * mpmath.ellipk(_mp(k) ** 2) / _mp(L_PERIODIC) * _mp(s), m=_mp(k) ** 2),
+                    _mp(L_PERIODIC) * _mp(k) / (7 * mpmath.ellipk(_mp(k) ** 2)))
+                   for s, k in _profile_points(S, "periodic")]
+        hf = []
+        for s, (which, v), L in _profile_points(S, "fold"):
+            with mpmath.extradps(20):
+                mm = _mp(v) if which == "m" else 1 - _mp(v)
+                Kv = mpmath.ellipk(mm)
+                amp = 8 * Kv / _mp(L)
+                hf.append((+(amp * mpmath.cos(_mp(s)) * mpmath.ellipfun("dn", 2 * _mp(s) * Kv / _mp(L), m=mm)), +amp))
+        R["hf"] = hf
+    with mpmath.workdps(30 if quick else 40):  # quadrature; 40 digits are 20 more than any method compared
+        R["lg"] = [+_mp_landau(mm, tau) for mm, tau in zip(S["ml"], S["taul"])]
     return R
+
+
+def _bvp_t():
+    # Delta/L on the periodic branch of L = 7 pi, away from its singular points (Delta/L = 0.0204, 0.0807)
+    return [1e-4, 1e-3, 5e-3, 0.04, 0.11]
 
 
 def _max_rel(got, ref):
     worst = 0.0
     with mpmath.workdps(REF_DPS):
-        for g, r in zip(np.atleast_1d(got), ref):
+        for g, r in zip(np.atleast_1d(np.asarray(got, dtype=object)), ref):
+            scale = abs(r[1]) if isinstance(r, tuple) else abs(r)  # (value, amplitude) for profiles
+            r = r[0] if isinstance(r, tuple) else r
             g = mpmath.mpf(g) if not isinstance(g, mpmath.mpf) else g
-            e = abs(g - r) / abs(r) if r != 0 else abs(g)
+            e = abs(g - r) / scale if scale != 0 else abs(g)
             if not mpmath.isfinite(e):
                 return float("inf")
             worst = max(worst, float(e))
@@ -114,19 +259,38 @@ def _arb_mid(x):
 
 
 def _time(fn, repeats):
+    """(minimum time over ``repeats`` calls, last output): the minimum is the least disturbed by a shared machine."""
     times = []
     out = None
     for _ in range(repeats):
         t0 = time.perf_counter()
         out = fn()
         times.append(time.perf_counter() - t0)
-    return statistics.median(times), out
+    return min(times), out
+
+
+class _flint_prec:
+    """``with _flint_prec(bits):`` sets python-flint's working precision and restores it."""
+
+    def __init__(self, bits):
+        self.bits = bits
+
+    def __enter__(self):
+        import flint
+
+        self.old = flint.ctx.prec
+        flint.ctx.prec = self.bits
+
+    def __exit__(self, *exc):
+        import flint
+
+        flint.ctx.prec = self.old
 
 
 # --------------------------------------------------------------------------- the methods
-def _methods(S, quick, R_fd_holder):
-    from asymptotics import wrinkle
-    from asymptotics._generated import fold_f64, periodic_f64, series_f64
+def _methods(S, quick):
+    from asymptotics import numeric, wrinkle
+    from asymptotics._generated import fold_f64, fold_mp, limits_f64, periodic_f64, periodic_mp, series_f64
 
     k, t, m1K = S["k"], S["t"], S["m1_K"]
     ms, m1b, Ls, Lb = S["ms"], S["m1b"], S["Ls"], S["Lb"]
@@ -134,10 +298,7 @@ def _methods(S, quick, R_fd_holder):
     L = np.concatenate([Ls, Lb])
     with mpmath.workdps(REF_DPS):
         pts = _fold_points(S)
-
-    def both(f):
-        return lambda: np.concatenate([f(ms, Ls, None), f(None, Lb, m1b)])
-    Lc = 7 * math.pi
+    Lc = L_PERIODIC
     digits = (15, 30) if quick else (15, 20, 30)
     bits = (53, 128)
     M = []
@@ -145,53 +306,67 @@ def _methods(S, quick, R_fd_holder):
     def add(q, name, fn, ref, vec=True):
         M.append((q, name, fn, ref, vec))
 
-    # periodic Delta/L(k)
+    def both(f):
+        return lambda: np.concatenate([f(ms, Ls, None), f(None, Lb, m1b)])
+
+    # ---------------- periodic Delta/L(k)
+    q = "periodic Delta/L(k)"
     for o in (2, 4, 6, 8, 10):
-        add("periodic Delta/L(k)", f"series k^{o}", lambda o=o: getattr(series_f64, f"periodic_delta_over_L_series_k{o}")(k), "dl")
-    add("periodic Delta/L(k)", "generated float64", lambda: periodic_f64.periodic_delta_over_L_of_k(k), "dl")
-    add("periodic Delta/L(k)", "asymptotics.wrinkle", lambda: wrinkle.delta_over_L(k), "dl")
-    add("periodic Delta/L(k)", "naive scipy 2(1-E/K)", lambda: 2 * (1 - sc.ellipe(k * k) / sc.ellipk(k * k)), "dl")
+        add(q, f"series k^{o}", lambda o=o: getattr(series_f64, f"periodic_delta_over_L_series_k{o}")(k), "dl")
+    add(q, "generated float64", lambda: periodic_f64.periodic_delta_over_L_of_k(k), "dl")
+    add(q, "asymptotics.wrinkle", lambda: wrinkle.delta_over_L(k), "dl")
+    add(q, "naive scipy 2(1-E/K)", lambda: 2 * (1 - sc.ellipe(k * k) / sc.ellipk(k * k)), "dl")
     for d in digits:
         def f(d=d):
             with mpmath.workdps(d):
+                return [periodic_mp.periodic_delta_over_L_of_k(x) for x in k]
+        add(q, f"generated mpmath {d} digits", f, "dl", False)
+
+        def f(d=d):
+            with mpmath.workdps(d):
                 return [2 * (1 - mpmath.ellipe(_mp(x) ** 2) / mpmath.ellipk(_mp(x) ** 2)) for x in k]
-        add("periodic Delta/L(k)", f"mpmath {d} digits", f, "dl", False)
+        add(q, f"mpmath 2(1-E/K) {d} digits", f, "dl", False)
     for b in bits:
         def f(b=b):
             import flint
 
-            old = flint.ctx.prec
-            flint.ctx.prec = b
-            try:
+            with _flint_prec(b):
                 out = []
                 for x in k:
                     mm = flint.acb(flint.arb(float(x)) ** 2)
                     out.append(_arb_mid(2 * (1 - mm.elliptic_e() / mm.elliptic_k())))
                 return out
-            finally:
-                flint.ctx.prec = old
-        add("periodic Delta/L(k)", f"flint arb {b} bits", f, "dl", False)
+        add(q, f"flint arb 2(1-E/K) {b} bits", f, "dl", False)
 
-    # periodic P(Delta/L), L = N pi
-    for o in (1, 2, 3, 4):
-        add("periodic P(Delta/L)", f"series delta^{o}", lambda o=o: getattr(series_f64, f"periodic_P_commensurate_series_delta{o}")(t), "pd")
-    add("periodic P(Delta/L)", "generated float64",
-        lambda: periodic_f64.periodic_P_commensurate_of_k(periodic_f64.periodic_k_of_delta(t * Lc, Lc), Lc), "pd")
-    add("periodic P(Delta/L)", "asymptotics.wrinkle",
-        lambda: wrinkle.load_commensurate(wrinkle.k_from_delta(t * Lc, Lc), Lc), "pd")
-    for d in digits[:2]:
+    # ---------------- periodic P(Delta/L), L = N pi
+    q = "periodic P(Delta/L)"
+    for o in (1, 2, 3, 4, 6, 8):
+        add(q, f"series delta^{o}" + (" = Eq. (pressure-wrinkle)" if o == 1 else ""),
+            lambda o=o: getattr(series_f64, f"periodic_P_commensurate_series_delta{o}")(t), "pd")
+    add(q, "generated float64", lambda: periodic_f64.periodic_P_commensurate_of_k(periodic_f64.periodic_k_of_delta(t * Lc, Lc), Lc), "pd")
+    add(q, "asymptotics.wrinkle", lambda: wrinkle.load_commensurate(wrinkle.k_from_delta(t * Lc, Lc), Lc), "pd")
+    for d in digits[:2] if quick else (15, 30):
         def f(d=d):
             out = []
             with mpmath.workdps(d):
                 for x in t:
-                    tt = _mp(x)
-                    mv = mpmath.findroot(lambda y: 2 * mpmath.elliprd(0, 1 - y, 1) * y / (3 * mpmath.ellipk(y)) - tt, tt)
-                    x2 = (2 * mpmath.ellipk(mv) / mpmath.pi) ** 2
-                    out.append(x2 + (1 - 2 * mv) / x2)
+                    kk = periodic_mp.periodic_k_of_delta(_mp(x) * Lc, Lc)
+                    out.append(periodic_mp.periodic_P_commensurate_of_k(kk, Lc))
             return out
-        add("periodic P(Delta/L)", f"mpmath {d} digits", f, "pd", False)
+        add(q, f"generated mpmath {d} digits", f, "pd", False)
 
-    # fold P(m), Delta(m)
+        def f(d=d):
+            with mpmath.workdps(d):
+                return [_mp_P_of_t(x) for x in t]
+        add(q, f"mpmath findroot {d} digits", f, "pd", False)
+    for N in ((24, 80) if quick else (24, 40, 80, 160)):
+        def f(N=N):
+            from verify.bvp import collocation
+
+            return [collocation.solve(Lc, x * Lc, N=N, n=7).P for x in _bvp_t()]
+        add(q, f"BVP collocation N={N}", f, "bvp", False)
+
+    # ---------------- fold P(m), Delta(m)
     def _mp_fold(d, which):
         def f():
             out = []
@@ -203,13 +378,17 @@ def _methods(S, quick, R_fd_holder):
             return out
         return f
 
+    def _gen_mp_fold(d, fn):
+        def f():
+            with mpmath.workdps(d):
+                return [fn(x, LL) for x, LL in zip(ms, Ls)] + [fn(None, LL, m1=x) for x, LL in zip(m1b, Lb)]
+        return f
+
     def _flint_fold(b, which):
         def f():
             import flint
 
-            old = flint.ctx.prec
-            flint.ctx.prec = b
-            try:
+            with _flint_prec(b):
                 out = []
                 for a, b_, LL in zip(np.concatenate([ms, 0 * m1b + 1]), np.concatenate([0 * ms, m1b]), L):
                     mm = flint.acb(flint.arb(float(a))) if b_ == 0 else flint.acb(1 - flint.arb(float(b_)))
@@ -218,8 +397,6 @@ def _methods(S, quick, R_fd_holder):
                     v = 2 - 16 * (2 - mm) * Kv**2 / LL**2 if which == "P" else 16 * mm.elliptic_e() * Kv / LL
                     out.append(_arb_mid(v))
                 return out
-            finally:
-                flint.ctx.prec = old
         return f
 
     add("fold P(m)", "generated float64", both(lambda a, LL, b_: fold_f64.fold_P_of_m(a, LL, m1=b_)), "fp")
@@ -227,50 +404,131 @@ def _methods(S, quick, R_fd_holder):
     add("fold P(m)", "asymptotic m->1: K = log(4/sqrt(m1))",
         lambda: 2 - 16 * (1 + m1) * np.log(4 / np.sqrt(m1)) ** 2 / L**2, "fp")
     add("fold Delta(m)", "generated float64", both(lambda a, LL, b_: fold_f64.fold_delta_of_m(a, LL, m1=b_)), "fd")
-    add("fold Delta(m)", "naive scipy ellipk(1 - m1)", lambda: 16 * sc.ellipe(1 - m1) * sc.ellipk(1 - m1) / L, "fd")
+    add("fold Delta(m)", "naive scipy ellipe(1 - m1) ellipk(1 - m1)", lambda: 16 * sc.ellipe(1 - m1) * sc.ellipk(1 - m1) / L, "fd")
+    add("fold Delta(m)", "scipy 2 elliprg(0, m1, 1) ellipkm1(m1)",
+        lambda: 32 * sc.elliprg(0.0, m1, 1.0) * sc.ellipkm1(m1) / L, "fd")
     add("fold Delta(m)", "asymptotic m->1: 16 log(4/sqrt(m1))/L", lambda: 16 * np.log(4 / np.sqrt(m1)) / L, "fd")
-    for d in digits[:2]:
-        add("fold P(m)", f"mpmath {d} digits", _mp_fold(d, "P"), "fp", False)
-        add("fold Delta(m)", f"mpmath {d} digits", _mp_fold(d, "D"), "fd", False)
+    for d in digits[:2] if quick else (15, 30):
+        add("fold P(m)", f"generated mpmath {d} digits", _gen_mp_fold(d, fold_mp.fold_P_of_m), "fp", False)
+        add("fold Delta(m)", f"generated mpmath {d} digits", _gen_mp_fold(d, fold_mp.fold_delta_of_m), "fd", False)
+        add("fold P(m)", f"mpmath defining formula {d} digits", _mp_fold(d, "P"), "fp", False)
+        add("fold Delta(m)", f"mpmath defining formula {d} digits", _mp_fold(d, "D"), "fd", False)
     for b in bits:
         add("fold P(m)", f"flint arb {b} bits", _flint_fold(b, "P"), "fp", False)
         add("fold Delta(m)", f"flint arb {b} bits", _flint_fold(b, "D"), "fd", False)
 
-    # fold P(Delta): exact branch through the inversion, against the infinite-sheet limit P = 2 - Delta^2/16
-    from asymptotics._generated import limits_f64
+    # small m: the weak-localization series against the exact branch
+    msm, Lsm = S["msm"], S["Lsm"]
+    for o in (2, 3, 4, 6, 8):
+        add("fold P(m), m <= 0.1", f"series m^{o}" + (" = Eq. (expansion-p-loc)" if o == 2 else ""),
+            lambda o=o: getattr(series_f64, f"fold_P_series_m{o}")(msm, Lsm), "fps")
+        add("fold Delta(m), m <= 0.1", f"series m^{o}" + (" = Eq. (expansion-delta-loc)" if o == 2 else ""),
+            lambda o=o: getattr(series_f64, f"fold_delta_series_m{o}")(msm, Lsm), "fds")
+    add("fold P(m), m <= 0.1", "generated float64", lambda: fold_f64.fold_P_of_m(msm, Lsm), "fps")
+    add("fold Delta(m), m <= 0.1", "generated float64", lambda: fold_f64.fold_delta_of_m(msm, Lsm), "fds")
 
-    D = np.array([float(x) for x in R_fd_holder["fd"]])
+    # ---------------- fold P(Delta): the inversion, against the infinite-sheet limit and the weak series
+    D, LD = S["DL"][:, 0], S["DL"][:, 1]
 
     def fold_P_of_D():
-        mv, mv1 = fold_f64.fold_m_m1_of_delta(D, L)
-        return np.where(mv < 0.5, fold_f64.fold_P_of_m(np.minimum(mv, 0.5), L), fold_f64.fold_P_of_m(None, L, m1=np.minimum(mv1, 1.0)))
+        mv, mv1 = fold_f64.fold_m_m1_of_delta(D, LD)
+        return np.where(mv < 0.5, fold_f64.fold_P_of_m(np.minimum(mv, 0.5), LD),
+                        fold_f64.fold_P_of_m(None, LD, m1=np.minimum(mv1, 1.0)))
 
-    add("fold P(Delta)", "generated float64 (m(Delta), then P)", fold_P_of_D, "fp")
-    add("fold P(Delta)", "infinite-sheet limit 2 - Delta^2/16", lambda: limits_f64.infinite_sheet_P_of_delta(D), "fp")
+    add("fold P(Delta)", "generated float64 (m(Delta), then P)", fold_P_of_D, "fpD")
+    add("fold P(Delta)", "infinite-sheet limit 2 - Delta^2/16, Eq. (p-infinite)", lambda: limits_f64.infinite_sheet_P_of_delta(D), "fpD")
+    for d in (15, 30):
+        def f(d=d):
+            out = []
+            with mpmath.workdps(d):
+                for x, LL in zip(D, LD):
+                    mv, mv1 = fold_mp.fold_m_m1_of_delta(x, LL)
+                    out.append(fold_mp.fold_P_of_m(mv, LL) if mv < 0.5 else fold_mp.fold_P_of_m(None, LL, m1=mv1))
+            return out
+        add("fold P(Delta)", f"generated mpmath {d} digits", f, "fpD", False)
+    DW, LW = S["W"][:, 0], S["W"][:, 1]
+    qW = "fold P(Delta), Delta near Delta_F"
+    for o in (1, 2, 3):
+        add(qW, f"weak series t^{o}", lambda o=o: getattr(series_f64, f"fold_P_of_delta_series_t{o}")(DW, LW), "fpW")
 
-    # K near m = 1
-    from asymptotics import numeric
+    def fold_P_of_DW():
+        mv, _ = fold_f64.fold_m_m1_of_delta(DW, LW)  # m < 0.1 near Delta_F: m itself is the accurate one
+        return fold_f64.fold_P_of_m(mv, LW)
 
-    add("K near m=1", "scipy ellipk(1 - m1)", lambda: sc.ellipk(1 - m1K), "K1")
-    add("K near m=1", "scipy ellipkm1(m1)", lambda: sc.ellipkm1(m1K), "K1")
-    add("K near m=1", "asymptotics.numeric ellipk(m1=)", lambda: numeric.ellipk(1 - m1K, m1=m1K), "K1")
-    add("K near m=1", "asymptotic log(4/sqrt(m1))", lambda: np.log(4 / np.sqrt(m1K)), "K1")
+    add(qW, "generated float64 (m(Delta), then P)", fold_P_of_DW, "fpW")
+    add(qW, "infinite-sheet limit 2 - Delta^2/16", lambda: limits_f64.infinite_sheet_P_of_delta(DW), "fpW")
+
+    # ---------------- K near m = 1
+    q = "K near m=1"
+    add(q, "scipy ellipk(1 - m1)", lambda: sc.ellipk(1 - m1K), "K1")
+    add(q, "scipy ellipkm1(m1)", lambda: sc.ellipkm1(m1K), "K1")
+    add(q, "asymptotics.numeric ellipk(m1=)", lambda: numeric.ellipk(m1=m1K), "K1")
+    add(q, "asymptotic log(4/sqrt(m1))", lambda: np.log(4 / np.sqrt(m1K)), "K1")
     for d in digits[:2]:
         def f(d=d):
             with mpmath.workdps(d):
-                return [mpmath.ellipk(1 - _mp(q)) for q in m1K]
-        add("K near m=1", f"mpmath {d} digits", f, "K1", False)
+                return [mpmath.ellipk(1 - _mp(x)) for x in m1K]
+        add(q, f"mpmath {d} digits", f, "K1", False)
     for b in bits:
         def f(b=b):
             import flint
 
-            old = flint.ctx.prec
-            flint.ctx.prec = b
-            try:
-                return [_arb_mid(flint.acb(1 - flint.arb(float(q))).elliptic_k()) for q in m1K]
-            finally:
-                flint.ctx.prec = old
-        add("K near m=1", f"flint arb {b} bits", f, "K1", False)
+            with _flint_prec(b):
+                return [_arb_mid(flint.acb(1 - flint.arb(float(x))).elliptic_k()) for x in m1K]
+        add(q, f"flint arb {b} bits", f, "K1", False)
+
+    # ---------------- the Landau energy
+    ml, taul = S["ml"], S["taul"]
+    q = "Landau Delta G(m, tau)"
+    add(q, "generated float64 (exact in K, R_D)", lambda: limits_f64.landau_energy_of_m(ml, taul), "lg")
+    for o in (2, 3, 4, 6):
+        add(q, f"Landau series m^{o}" + (" = Eq. (Landau)" if o == 4 else ""),
+            lambda o=o: getattr(limits_f64, f"landau_energy_series_m{o}")(ml, taul), "lg")
+    for d in (15, 20):
+        def f(d=d):
+            with mpmath.workdps(d):
+                return [_mp_landau(x, y) for x, y in zip(ml, taul)]
+        add(q, f"mpmath quadrature {d} digits", f, "lg", False)
+
+    # ---------------- profiles (error relative to the amplitude)
+    sP, kP = S["hp_s"], S["hp_k"]
+    q = "periodic profile h(s), L = 7 pi"
+    add(q, "generated float64", lambda: periodic_f64.periodic_profile_of_k(sP, kP, Lc, 7), "hp")
+
+    def naive_hp():
+        Kv = sc.ellipk(kP * kP)
+        qq = 14 * Kv / Lc
+        return -(2 * kP / qq) * sc.ellipj(qq * sP, kP * kP)[1]
+
+    add(q, "naive scipy ellipj", naive_hp, "hp")
+    for d in (15, 30):
+        def f(d=d):
+            with mpmath.workdps(d):
+                return [periodic_mp.periodic_profile_of_k(x, y, Lc, 7) for x, y in zip(sP, kP)]
+        add(q, f"generated mpmath {d} digits", f, "hp", False)
+    sF, vF, isM, LF = S["hf_s"], S["hf_v"], S["hf_isM"], S["hf_L"]
+    q = "fold profile h(s), L/lambda = 20"
+
+    def gen_hf():
+        out = np.empty(sF.size)
+        out[isM] = fold_f64.fold_profile_of_m(sF[isM], vF[isM], LF)
+        out[~isM] = fold_f64.fold_profile_of_m(sF[~isM], None, LF, m1=vF[~isM])
+        return out
+
+    add(q, "generated float64", gen_hf, "hf")
+
+    def naive_hf():
+        mm = np.where(isM, vF, 1 - vF)
+        Kv = sc.ellipk(mm)
+        return 8 * Kv / LF * np.cos(sF) * sc.ellipj(2 * sF * Kv / LF, mm)[2]
+
+    add(q, "naive scipy ellipj", naive_hf, "hf")
+    for d in (15, 30):
+        def f(d=d):
+            with mpmath.workdps(d):
+                return [fold_mp.fold_profile_of_m(x, v, LF) if w else fold_mp.fold_profile_of_m(x, None, LF, m1=v)
+                        for x, v, w in zip(sF, vF, isM)]
+        add(q, f"generated mpmath {d} digits", f, "hf", False)
     return M
 
 
@@ -283,68 +541,174 @@ def _flint_available():
         return False
 
 
+# --------------------------------------------------------------------------- generated code against bare SciPy
 def _ratio_to_scipy(n_big, repeats):
-    """Time of the generated float64 code over the bare SciPy calls it needs, same arrays, same run."""
-    from asymptotics._generated import fold_f64, periodic_f64
+    """Time of each generated float64 function over the bare SciPy calls of its expression, interleaved.
+
+    Returns rows ``(quantity, calls, gen_s_per_eval, bare_s_per_eval)``; each
+    time is the minimum over ``repeats`` rounds, and within a round the two
+    are timed back to back, so that a shared machine's load affects both.
+    """
+    from asymptotics._generated import fold_f64, limits_f64, periodic_f64
 
     rng = np.random.default_rng(0)
     k = rng.uniform(1e-3, 0.99, n_big)
     m1 = 10.0 ** rng.uniform(-15, -0.3, n_big)
+    mm = 1.0 - m1
     L = np.full(n_big, 100.0)
+    s = rng.uniform(-50.0, 50.0, n_big)
+    tau = rng.uniform(1.0, 30.0, n_big)
+    Lc = L_PERIODIC
+    kk, km1 = k * k, (1 - k) * (1 + k)
+    t = rng.uniform(1e-6, 1 / 9, n_big)
+    Dv = 4 * math.pi**2 / 100.0 * (1 + rng.uniform(1e-6, 30.0, n_big))
+    pairs = [
+        ("periodic Delta/L(k)", "ellipk + elliprd (the R_D form)", lambda: periodic_f64.periodic_delta_over_L_of_k(k),
+         lambda: (sc.ellipk(kk), sc.elliprd(0.0, km1, 1.0))),
+        ("periodic Delta/L(k)", "ellipk + ellipe (naive, cancels)", lambda: periodic_f64.periodic_delta_over_L_of_k(k),
+         lambda: (sc.ellipk(kk), sc.ellipe(kk))),
+        ("periodic P(k)", "ellipkm1", lambda: periodic_f64.periodic_P_of_k(k, L, 30), lambda: sc.ellipkm1(km1)),
+        ("periodic P_comm(k)", "ellipkm1", lambda: periodic_f64.periodic_P_commensurate_of_k(k, Lc), lambda: sc.ellipkm1(km1)),
+        ("periodic 2 - P_comm(k)", "ellipkm1 (naive 2 - P cancels)",
+         lambda: periodic_f64.periodic_two_minus_P_commensurate_of_k(k, Lc), lambda: sc.ellipkm1(km1)),
+        ("periodic amplitude(k)", "ellipkm1", lambda: periodic_f64.periodic_amplitude_of_k(k, L, 30), lambda: sc.ellipkm1(km1)),
+        ("periodic profile(s, k)", "ellipkm1 + ellipj", lambda: periodic_f64.periodic_profile_of_k(s, k, L, 30),
+         lambda: (sc.ellipkm1(km1), sc.ellipj(s, kk))),
+        ("fold P(m)", "ellipkm1", lambda: fold_f64.fold_P_of_m(None, L, m1=m1), lambda: sc.ellipkm1(m1)),
+        ("fold Delta(m)", "ellipkm1 + ellipe", lambda: fold_f64.fold_delta_of_m(None, L, m1=m1),
+         lambda: (sc.ellipkm1(m1), sc.ellipe(mm))),
+        ("fold Delta(m)", "ellipkm1 + elliprg (E through m1)", lambda: fold_f64.fold_delta_of_m(None, L, m1=m1),
+         lambda: (sc.ellipkm1(m1), sc.elliprg(0.0, m1, 1.0))),
+        ("fold xi(m)", "ellipkm1", lambda: fold_f64.fold_xi_of_m(None, L, m1=m1), lambda: sc.ellipkm1(m1)),
+        ("fold profile(s, m)", "ellipkm1 + ellipj", lambda: fold_f64.fold_profile_of_m(s, None, L, m1=m1),
+         lambda: (sc.ellipkm1(m1), sc.ellipj(s, mm))),
+        ("Landau Delta G(m, tau)", "ellipkm1 + elliprd", lambda: limits_f64.landau_energy_of_m(None, tau, m1=m1),
+         lambda: (sc.ellipkm1(m1), sc.elliprd(0.0, m1, 1.0))),
+        ("periodic k(Delta) [inversion]", "ellipkm1 + elliprd (one forward evaluation)",
+         lambda: periodic_f64.periodic_k_of_delta(t * Lc, Lc), lambda: (sc.ellipkm1(km1), sc.elliprd(0.0, km1, 1.0))),
+        ("fold m(Delta) [inversion]", "ellipkm1 + ellipe (one forward evaluation = one Newton step's calls)",
+         lambda: fold_f64.fold_m_m1_of_delta(Dv, L), lambda: (sc.ellipkm1(m1), sc.ellipe(mm))),
+    ]
     rows = []
-    mm, mk1 = k * k, (1 - k) * (1 + k)
-    t_gen, _ = _time(lambda: periodic_f64.periodic_delta_over_L_of_k(k), repeats)
-    t_sc, _ = _time(lambda: (sc.ellipk(mm), sc.elliprd(0.0, mk1, 1.0)), repeats)
-    rows.append(("periodic Delta/L(k)", "ellipk + elliprd", t_gen / n_big, t_sc / n_big))
-    t_gen, _ = _time(lambda: fold_f64.fold_delta_of_m(None, L, m1=m1), repeats)
-    t_sc, _ = _time(lambda: (sc.ellipkm1(m1), sc.ellipe(1 - m1)), repeats)
-    rows.append(("fold Delta(m)", "ellipkm1 + ellipe", t_gen / n_big, t_sc / n_big))
-    t_gen, _ = _time(lambda: fold_f64.fold_P_of_m(None, L, m1=m1), repeats)
-    t_sc, _ = _time(lambda: sc.ellipkm1(m1), repeats)
-    rows.append(("fold P(m)", "ellipkm1", t_gen / n_big, t_sc / n_big))
+    for qn, calls, gen, bare in pairs:
+        gen(), bare()  # warm up (imports, caches)
+        tg, tb = [], []
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            gen()
+            t1 = time.perf_counter()
+            bare()
+            t2 = time.perf_counter()
+            tg.append(t1 - t0)
+            tb.append(t2 - t1)
+        rows.append((qn, calls, min(tg) / n_big, min(tb) / n_big))
+    return rows
+
+
+def _hard_edges():
+    """The generated float64 code's relative error at each hard edge (50-digit references)."""
+    from asymptotics._generated import fold_f64, periodic_f64
+
+    rows = []
+    with mpmath.workdps(REF_DPS):
+        for kv in (1e-8, 0.999):
+            with mpmath.extradps(25):
+                ref = 2 * (1 - mpmath.ellipe(_mp(kv) ** 2) / mpmath.ellipk(_mp(kv) ** 2))
+            rows.append(("periodic Delta/L(k)", f"k = {kv:g}", _max_rel(periodic_f64.periodic_delta_over_L_of_k(kv), [ref])))
+        for tv in (1e-16, 1 / 9):
+            for Lr in (2.0, 1e4):
+                Lv = TWO_PI * Lr
+                Dv = tv * Lv
+                with mpmath.extradps(20):
+                    ref = mpmath.sqrt(_mp_m_of_t(_mp(Dv) / _mp(Lv)))
+                rows.append(("periodic k(Delta)", f"Delta/L = {tv:.3g}, L/lambda = {Lr:g}",
+                             _max_rel(periodic_f64.periodic_k_of_delta(Dv, Lv), [ref])))
+        for tv in (1e-16, 1 / 9):
+            with mpmath.extradps(20):
+                ref = _mp_P_of_t(_mp(tv * L_PERIODIC) / _mp(L_PERIODIC))
+            got = periodic_f64.periodic_P_commensurate_of_k(periodic_f64.periodic_k_of_delta(tv * L_PERIODIC, L_PERIODIC), L_PERIODIC)
+            rows.append(("periodic P(Delta/L)", f"Delta/L = {tv:.3g}", _max_rel(got, [ref])))
+        for which, v in (("m", 1e-12), ("m1", 1e-15)):
+            for Lr in (2.0, 1e4):
+                Lv = TWO_PI * Lr
+                with mpmath.extradps(20):
+                    mm = _mp(v) if which == "m" else 1 - _mp(v)
+                    Kv, Ev = mpmath.ellipk(mm), mpmath.ellipe(mm)
+                    refP, refD = 2 - 16 * (2 - mm) * Kv**2 / _mp(Lv) ** 2, 16 * Ev * Kv / _mp(Lv)
+                    refxi = _mp(Lv) / (2 * mpmath.sqrt(mm) * Kv)
+                kw = {"m": v} if which == "m" else {"m": None, "m1": v}
+                lab = f"{which} = {v:g}, L/lambda = {Lr:g}"
+                rows.append(("fold P(m)", lab, _max_rel(fold_f64.fold_P_of_m(L=Lv, **kw), [refP])))
+                rows.append(("fold Delta(m)", lab, _max_rel(fold_f64.fold_delta_of_m(L=Lv, **kw), [refD])))
+                rows.append(("fold xi(m)", lab, _max_rel(fold_f64.fold_xi_of_m(L=Lv, **kw), [refxi])))
+                Df = float(refD)
+                if 4 * math.pi**2 / Lv < Df < Lv and not (which == "m" and v < 1e-6):
+                    with mpmath.extradps(20):
+                        y = _mp_y_of_tau(_mp(Df) * _mp(Lv) / 16)
+                        ref = mpmath.exp(-y) if which == "m1" else -mpmath.expm1(-y)
+                    mv, mv1 = fold_f64.fold_m_m1_of_delta(Df, Lv)
+                    rows.append(("fold m(Delta)", lab + f" ({which} compared)", _max_rel(mv1 if which == "m1" else mv, [ref])))
     return rows
 
 
 def run(quick=False, progress=True):
-    """Run the benchmark; returns ``(results, ratios)``."""
+    """Run the benchmark; returns ``(results, ratios, edges)``."""
     from tqdm import tqdm
 
     n = 24 if quick else 120
-    repeats_vec = 5 if quick else 15
-    S = _samples(n)
-    R = _references(S)
-    methods = _methods(S, quick, R)
+    repeats_vec = 5 if quick else 9
+    S = _derived(_samples(n))
+    R = _references(S, quick)
+    methods = _methods(S, quick)
+    # vectorized methods are timed on the sample repeated to about 2e4 points (so that the time per
+    # evaluation is not the Python call overhead); their error is taken on the sample itself
+    tile = max(1, (2000 if quick else 20000) // S["k"].size)
+    timed = _methods(_tiled(S, tile), quick)
     if not _flint_available():  # pragma: no cover
         methods = [x for x in methods if not x[1].startswith("flint")]
+        timed = [x for x in timed if not x[1].startswith("flint")]
     results = []
-    for q, name, fn, ref, vec in tqdm(methods, desc="bench", disable=not progress, file=sys.stderr):
-        reps = repeats_vec if vec else (1 if quick else 3)
+    for (q, name, fn, ref, vec), (_, _, fn_t, _, _) in tqdm(list(zip(methods, timed)), desc="bench",
+                                                           disable=not progress, file=sys.stderr):
         npts = len(R[ref])
         try:
             with np.errstate(all="ignore"):
-                t, out = _time(fn, reps)
-        except (ValueError, ArithmeticError) as exc:  # a method outside its domain: reported, not fatal
+                if vec:
+                    out = fn()
+                    t, _ = _time(fn_t, repeats_vec)
+                    t /= tile
+                else:
+                    t, out = _time(fn, 1 if quick else 2)  # the first call of a scalar loop warms its caches
+        except (ValueError, ArithmeticError, RuntimeError) as exc:  # outside its domain: reported, not fatal
             print(f"bench: {q} / {name} failed: {exc}", file=sys.stderr)
             t, err = float("nan"), float("nan")
         else:
             err = _max_rel(out, R[ref])
         results.append({"quantity": q, "method": name, "seconds_per_eval": t / npts,
                         "max_rel_error": err, "n_points": npts})
-    ratios = _ratio_to_scipy(20000 if quick else 200000, 3 if quick else 7)
-    return results, ratios
+    ratios = _ratio_to_scipy(20000 if quick else 100000, 5 if quick else 15)
+    edges = _hard_edges()
+    return results, ratios, edges
 
 
-def _markdown(results, ratios):
+def _markdown(results, ratios, edges):
     lines = ["# Speed against error", "",
-             f"Max relative error against a {REF_DPS}-digit mpmath reference over a fixed sample including the hard edges;",
-             "time per evaluation is the median over repeats (vectorized methods on the whole sample at once).", "",
+             f"Max relative error against a {REF_DPS}-digit mpmath reference over a fixed sample including the hard edges",
+             "(profiles: error relative to the amplitude); time per evaluation is the minimum over repeats (vectorized",
+             "methods on the sample repeated to about 2e4 points, scalar loops for mpmath, Arb and the boundary-value",
+             "solver).", "",
              "| quantity | method | s/eval | max rel. error | points |", "|---|---|---:|---:|---:|"]
     for r in results:
-        lines.append(f"| {r['quantity']} | {r['method']} | {r['seconds_per_eval']:.3g} | {r['max_rel_error']:.3g} | {r['n_points']} |")
-    lines += ["", "## Generated float64 code against the bare SciPy calls it needs (same run)", "",
-              "| quantity | SciPy calls | generated s/eval | SciPy s/eval | ratio |", "|---|---|---:|---:|---:|"]
+        e = r["max_rel_error"]
+        lines.append(f"| {r['quantity']} | {r['method']} | {r['seconds_per_eval']:.3g} | "
+                     f"{'not finite' if e is None else format(e, '.3g')} | {r['n_points']} |")
+    lines += ["", "## Generated float64 code against the bare SciPy calls of its expression (same run, interleaved)", "",
+              "| quantity | bare SciPy calls | generated s/eval | SciPy s/eval | ratio |", "|---|---|---:|---:|---:|"]
     for q, calls, tg, ts in ratios:
         lines.append(f"| {q} | {calls} | {tg:.3g} | {ts:.3g} | {tg / ts:.2f} |")
+    lines += ["", "## Generated float64 code at the hard edges", "", "| quantity | point | rel. error |", "|---|---|---:|"]
+    for q, lab, e in edges:
+        lines.append(f"| {q} | {lab} | {e:.3g} |")
     return "\n".join(lines) + "\n"
 
 
@@ -354,22 +718,21 @@ def _plot(results, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    qs = sorted({r["quantity"] for r in results})
+    qs = list(dict.fromkeys(r["quantity"] for r in results))
     ncol = 3
     nrow = -(-len(qs) // ncol)
     fig, axes = plt.subplots(nrow, ncol, figsize=(5.5 * ncol, 4.5 * nrow), squeeze=False)
-    floor = 1e-20
+    floor = 1e-45  # an exact (0) error is drawn here
     for ax in axes.ravel()[len(qs):]:
         ax.set_visible(False)
     for ax, q in zip(axes.ravel(), qs):
-        rows = [r for r in results if r["quantity"] == q]
-        for r in rows:
-            e = r["max_rel_error"]
-            if r["seconds_per_eval"] is None:
+        for r in (r for r in results if r["quantity"] == q):
+            e, t = r["max_rel_error"], r["seconds_per_eval"]
+            if t is None or e is None:
                 continue
-            e = 1.0 if e is None else max(e, floor)
-            ax.loglog(r["seconds_per_eval"], e, "o")
-            ax.annotate(r["method"], (r["seconds_per_eval"], e), fontsize=6)
+            e = max(e, floor)
+            ax.loglog(t, e, "o")
+            ax.annotate(r["method"], (t, e), fontsize=6)
         ax.set_title(q, fontsize=9)
         ax.set_xlabel("seconds per evaluation")
         ax.set_ylabel("max relative error")
@@ -378,15 +741,19 @@ def _plot(results, path):
     plt.close(fig)
 
 
+def _strict(results):
+    """Strict JSON: a non-finite error (overflow, a failed method) is written as null."""
+    return [{k: (r[k] if not isinstance(r[k], float) or math.isfinite(r[k]) else None) for k in KEYS} for r in results]
+
+
 def main(args) -> int:
     """Entry point of ``python -m verify bench``; ``args`` from :func:`add_parser`'s parser."""
-    results, ratios = run(quick=getattr(args, "quick", False), progress=True)
+    results, ratios, edges = run(quick=getattr(args, "quick", False), progress=True)
     out = Path(getattr(args, "out", "report/bench"))
     out.mkdir(parents=True, exist_ok=True)
-    md = _markdown(results, ratios)
+    results = _strict(results)
+    md = _markdown(results, ratios, edges)
     (out / "bench.md").write_text(md)
-    # strict JSON: a non-finite error (overflow, a failed method) is written as null
-    results = [{k: (v if not isinstance(v, float) or math.isfinite(v) else None) for k, v in r.items()} for r in results]
     (out / "bench.json").write_text(json.dumps(results, indent=1))
     _plot(results, out / "pareto.png")
     if getattr(args, "json", False):

@@ -16,4 +16,7 @@ from . import sec_appendix_b  # noqa: F401
 from . import sec_stability  # noqa: F401
 from . import sec_definitions  # noqa: F401
 from . import sec_numerics  # noqa: F401
+from . import sec_singular  # noqa: F401
+from . import sec_bvp_figures  # noqa: F401
+from . import sec_figures  # noqa: F401
 from . import pending  # noqa: F401

@@ -9,11 +9,28 @@ from pathlib import Path
 class Context:
     """Lazily built, cached inputs of the checks (one model, one expansion, ...).
 
-    ``plot_dir`` is where checks may save figures (None: no plots).
+    ``plot_dir`` is where checks may save figures (None: no plots).  What a
+    check computes independently of the paper's transcription (a derivation,
+    a reference solution) belongs here or in a cache, so that running the
+    check again on an altered transcription (the mutation tests) costs only
+    the comparison.
     """
 
     def __init__(self, plot_dir: Path | None = None):
         self.plot_dir = plot_dir
+        self._memo: dict = {}
+
+    def memo(self, key, fn, *args):
+        """``fn(*args)``, computed once per context under ``key``."""
+        if key not in self._memo:
+            self._memo[key] = fn(*args)
+        return self._memo[key]
+
+    def null_mode(self, N: int, parity: str = "even") -> dict:
+        """The first null mode of the linearised hinged problem (:func:`verify.references.stability.null_mode`)."""
+        from ..references.stability import null_mode
+
+        return self.memo(("null_mode", int(N), parity), null_mode, int(N), parity)
 
     def pyplot(self):
         """matplotlib.pyplot on the Agg backend, or None when no plots are wanted or possible."""

@@ -27,8 +27,9 @@ import sympy as sp
 from asymptotics import appendix_a as AA
 from asymptotics.appendix_a import A, beta, x, y
 from asymptotics.jacobi import cn, dn, jacobi_reduce, mpmath_ellipk, sn
+from asymptotics.printing import lambdify
 
-from .base import Outcome, claim
+from .base import Outcome, claim, negate, perturb, relation_holds, scale
 from .compare import sample_max_diff
 
 SEC = "sec_exact_solution"
@@ -99,6 +100,48 @@ def paper_beta_eq():
     return lhs, y / x
 
 
+def paper_sol_both():
+    """Eqs. (sol-hinged-localized): both families."""
+    return {"sym": paper_sol("sym"), "asym": paper_sol("asym")}
+
+
+def paper_parameters():
+    """Eqs. (om-hinged)..(mu-hinged): the printed parameters of both families."""
+    return {parity: dict(_printed(parity)) for parity in ("sym", "asym")}
+
+
+def paper_bc_impossible():
+    """Text of App. A: the first and third derivatives of phi never vanish together at L/2 (no doubly hinged solution)."""
+    return {"doubly_hinged_solutions_exist": False, "generic_fold_root_doubly_hinged": False}
+
+
+def corrected_bc_impossible():
+    """Corrected: they vanish together at isolated amplitudes (node conditions), not at a generic root."""
+    return {"doubly_hinged_solutions_exist": True, "generic_fold_root_doubly_hinged": False}
+
+
+_r = sp.Symbol("r", positive=True)  # L/lambda
+
+
+def paper_fig08():
+    """Fig. 8: dots at Delta_F/lambda = lambda/L; h(+-L/2)/h(0) finite below Delta_F and decreasing as L grows."""
+    return {"Delta_F/lambda": 1 / _r, "finite_below_Delta_F": True,
+            "with_L": ("|h(L/2)/h(0)| of the longer sheet", "<", "of the shorter sheet")}
+
+
+def paper_fig08_law():
+    """Text on Fig. 8: h(+-L/2)/h(0) = 0.279 lambda/L at Delta_F (a positive ratio, for every L)."""
+    return {"c": 0.279, "sign": sp.Integer(1)}
+
+
+_N = sp.Symbol("N", positive=True, integer=True)  # L = N lambda/2
+
+
+def corrected_fig08_law():
+    """Corrected: |h(+-L/2)/h(0)| = 0.279 lambda/L, the ratio having the sign (-1)^((N-1)/2)."""
+    return {"c": 0.279, "sign": (-1) ** ((_N - 1) / 2)}
+
+
 _PRINTED_NAMES = {
     "sym": {"omega": "paper_om_sym", "k_g": "paper_kg_sym", "k_f": "paper_kf", "mu": "paper_mu"},
     "asym": {"omega": "paper_om_asym", "k_g": "paper_kg_asym", "k_f": "paper_kf", "mu": "paper_mu"},
@@ -165,19 +208,32 @@ _POINTS = {"sym": [("9/10", "1/2"), ("1/2", "3/10"), ("3/10", "7/20")],
 _S = ("0.37", "1.9", "-2.6")
 
 
-def _solution_residuals(parity):
-    return _solution_residuals_for(parity, _printed(parity))
+def _solution_residuals(parity, ptilde=None):
+    return _solution_residuals_for(parity, _printed(parity), ptilde=ptilde)
+
+
+def _phi_of_solution(solution, p):
+    """The transcribed solution phi(s) at the numbers ``p`` (mpmath; parameters m = k^2, real part)."""
+    mf_, mg_ = sp.symbols("mf_ mg_", real=True)
+    expr = sp.sympify(solution).subs({_kf**2: mf_, _kg**2: mg_})
+    f = lambdify((AA.s, A, beta, AA.omega, mf_, mg_), expr, "mpmath")
+    return lambda sv: mpmath.re(f(sv, p["A"], p["beta"], p["omega"], p["m_f"], p["m_g"]))
 
 
 @cache
-def _solution_residuals_for(parity, printed):
-    """Max |residual of Eq. (main-equation)| and max |Ptilde_num - (2 - 4 mu)| over samples."""
+def _solution_residuals_for(parity, printed, solution=None, ptilde=None):
+    """Max |residual of Eq. (main-equation)| and max |Ptilde_num - Ptilde(mu)| over samples.
+
+    ``solution`` is the transcribed phi (default Eqs. sol-hinged-localized), ``ptilde`` the
+    transcribed Ptilde(mu) (default 2 - 4 mu, Eq. P-localized).
+    """
+    ptilde_of = sp.lambdify(AA.mu, 2 - 4 * AA.mu if ptilde is None else ptilde, "mpmath")
     worst_res, worst_pt, rows = 0.0, 0.0, []
     with mpmath.workdps(30):
         for Av, bv in _POINTS[parity]:
             p = _printed_numbers(printed, Av, bv)
-            phi = _ref_phi(p, parity)
-            Pt = 2 - 4 * p["mu"]
+            phi = _ref_phi(p, parity) if solution is None else _phi_of_solution(solution, p)
+            Pt = ptilde_of(p["mu"])
             for sv in _S:
                 res, d = _main_residual(phi, mpmath.mpf(sv), Pt)
                 pt_num = -(d[4] + mpmath.mpf(3) / 2 * d[1] ** 2 * d[2] + mpmath.sin(d[0])) / d[2]
@@ -187,10 +243,28 @@ def _solution_residuals_for(parity, printed):
     return worst_res, worst_pt, rows
 
 
-@cache
-def _sine_gordon_numeric():
-    """phi(s, t) = 4 atan(F(s)/G(t)) with F = A cn, G = 1/sn: both sign conventions."""
+_SG_NUMERIC = {}
+
+
+def _sine_gordon_numeric(ansatz=None):
+    """phi(s, t) = the transcribed ansatz with F = A cn, G = 1/sn: both sign conventions (cached per ansatz)."""
+    ansatz = paper_ansatz() if ansatz is None else sp.sympify(ansatz)
+    key = sp.srepr(ansatz)
+    if key not in _SG_NUMERIC:
+        _SG_NUMERIC[key] = _sine_gordon_numeric_for(ansatz)
+    return _SG_NUMERIC[key]
+
+
+def _ansatz_in_FG(ansatz):
+    """The transcribed ansatz as a function of the values of its two factors F(s), G(t)."""
+    Fs, Gt = sp.Function("F")(AA.s), sp.Function("G")(AA.t)
+    fv, gv = sp.symbols("F_v G_v")
+    return sp.lambdify((fv, gv), sp.sympify(ansatz).subs({Fs: fv, Gt: gv}), "mpmath")
+
+
+def _sine_gordon_numeric_for(ansatz):
     out = {"phi_ss - phi_tt - sin(phi)": 0.0, "phi_tt - phi_ss - sin(phi)": 0.0, "ode_F": 0.0, "ode_G": 0.0}
+    phi_of = _ansatz_in_FG(ansatz)
     hp = AA.hinged_parameters("sym")
     with mpmath.workdps(30):
         for Av, bv in _POINTS["sym"]:
@@ -206,7 +280,7 @@ def _sine_gordon_numeric():
                 return 1 / mpmath.re(mpmath.ellipfun("sn", om * tv, m=mg))
 
             def phi2(sv, tv, Fn=Fn, Gn=Gn):
-                return 4 * mpmath.atan(Fn(sv) / Gn(tv))
+                return phi_of(Fn(sv), Gn(tv))
 
             for sv, tv in (("0.41", "1.3"), ("-1.7", "0.66"), ("2.2", "-2.9")):
                 sv, tv = mpmath.mpf(sv), mpmath.mpf(tv)
@@ -222,12 +296,15 @@ def _sine_gordon_numeric():
 
 
 # --- Eqs. (ansatz), (f-and-g), (P-localized), (f-and-g2) ----------------------------
-@claim("ansatz", SEC, "phi(s, t) = 4 atan(F(s)/G(t)) solves the sine-Gordon equation", paper=paper_ansatz)
-def _ansatz(ctx):
+@claim("ansatz", SEC, "phi(s, t) = 4 atan(F(s)/G(t)) solves the sine-Gordon equation", paper=paper_ansatz,
+       mutation=perturb())
+def _ansatz(ctx, paper):
     d = AA.derive_ansatz()
     sg = {key: sp.sstr(v) for key, v in d.sine_gordon.items()}
-    num = _sine_gordon_numeric()
-    exact = d.sine_gordon["phi_ss - phi_tt - sin(phi)"] == 0 and d.sine_gordon["phi_tt - phi_ss - sin(phi)"] != 0
+    num = _sine_gordon_numeric(paper)
+    # the transcription is the ansatz the derivation's residuals are for
+    same = sp.simplify(sp.sympify(paper).subs({sp.Function("F")(AA.s): AA.F, sp.Function("G")(AA.t): AA.G}) - d.phi) == 0
+    exact = same and d.sine_gordon["phi_ss - phi_tt - sin(phi)"] == 0 and d.sine_gordon["phi_tt - phi_ss - sin(phi)"] != 0
     numeric = num["phi_ss - phi_tt - sin(phi)"] < _TOL30 and num["phi_tt - phi_ss - sin(phi)"] > 1e-3
     ev = {"exact_residuals_normal_form": sg, "numeric_30dps_max_abs": num,
           "convention": "phi_ss - phi_tt = sin(phi) (Lamb's u_xx - u_tt = sin u); the paper does not print the "
@@ -240,9 +317,10 @@ def _ansatz(ctx):
                    corrected=None if ok else "the ansatz does not solve sine-Gordon")
 
 
-@claim("f-and-g", SEC, "F'^2 = -kappa F^4 + mu F^2 + lambda, G'^2 = kappa G^4 + (mu - 1) G^2 - lambda", paper=paper_f_and_g)
-def _f_and_g(ctx):
-    same = all(sp.expand(paper_f_and_g()[v] - AA.hypothesis_quartics()[v]) == 0 for v in (AA.F, AA.G))
+@claim("f-and-g", SEC, "F'^2 = -kappa F^4 + mu F^2 + lambda, G'^2 = kappa G^4 + (mu - 1) G^2 - lambda", paper=paper_f_and_g,
+       mutation=perturb(at=AA.G))
+def _f_and_g(ctx, paper):
+    same = all(sp.expand(paper[v] - AA.hypothesis_quartics()[v]) == 0 for v in (AA.F, AA.G))
     d = AA.derive_ansatz()
     num = _sine_gordon_numeric()
     ok = same and d.sine_gordon["phi_ss - phi_tt - sin(phi)"] == 0 and num["ode_F"] < _TOL30 and num["ode_G"] < _TOL30
@@ -254,13 +332,14 @@ def _f_and_g(ctx):
                    corrected=None if ok else "the ODEs do not make the ansatz a solution")
 
 
-@claim("P-localized", SEC, "with t = s, phi solves Eq. (main-equation) iff Ptilde = 2 - 4 mu", paper=paper_P_localized)
-def _P_localized(ctx):
+@claim("P-localized", SEC, "with t = s, phi solves Eq. (main-equation) iff Ptilde = 2 - 4 mu", paper=paper_P_localized,
+       mutation=perturb())
+def _P_localized(ctx, paper):
     d = AA.derive_ansatz()
-    exact = sp.expand(d.Ptilde - paper_P_localized()) == 0
+    exact = sp.expand(d.Ptilde - paper) == 0
     comps = {str(key): sp.sstr(sp.factor(v)) for key, v in d.main_components.items()}
-    _, ps, _ = _solution_residuals("sym")
-    _, pa, _ = _solution_residuals("asym")
+    _, ps, _ = _solution_residuals("sym", ptilde=paper)
+    _, pa, _ = _solution_residuals("asym", ptilde=paper)
     numeric = max(ps, pa) < _TOL30
     ev = {"exact": exact, "residual_components_(F'^i G'^j)": comps,
           "numeric_max_abs_Ptilde_from_equation_minus_2-4mu": max(ps, pa),
@@ -273,10 +352,10 @@ def _P_localized(ctx):
 
 
 @claim("f-and-g2", SEC, "f'^2 = beta^-2[-kappa A^2 f^4 + mu f^2 + lambda/A^2], g'^2 = omega^-2[-lambda g^4 + (mu-1) g^2 + kappa]",
-       paper=paper_f_and_g2)
-def _f_and_g2(ctx):
+       paper=paper_f_and_g2, mutation=perturb(at=0))
+def _f_and_g2(ctx, paper):
     o = AA.derive_scaled_odes()
-    pf, pg = paper_f_and_g2()
+    pf, pg = paper
     derived_f = o.fprime2.subs(o.f, _f)
     derived_g = o.gprime2.subs(o.g, _g)
     exact = sp.simplify(derived_f - pf) == 0 and sp.simplify(derived_g - pg) == 0
@@ -330,25 +409,26 @@ def _exact_odes(parity, printed):
     return r1, r2
 
 
-def _sol_outcome_data(parity):
-    return _sol_outcome_data_for(parity, _printed(parity))
+def _sol_outcome_data(parity, printed=None, solution=None):
+    return _sol_outcome_data_for(parity, _printed(parity) if printed is None else printed, solution)
 
 
 @cache
-def _sol_outcome_data_for(parity, printed):
+def _sol_outcome_data_for(parity, printed, solution=None):
     r1, r2 = _exact_odes(parity, printed)
-    res, pt, rows = _solution_residuals_for(parity, printed)
+    res, pt, rows = _solution_residuals_for(parity, printed, solution)
     return r1, r2, res, pt, rows
 
 
-def _sol_outcome(parity):
-    r1, r2, res, _, rows = _sol_outcome_data(parity)
+def _sol_outcome(parity, solution=None):
+    """Does the (transcribed) solution, with the printed parameters, solve Eq. (main-equation)?"""
+    r1, r2, res, _, rows = _sol_outcome_data(parity, solution=solution)
     exact = r1 == 0 and r2 == 0
     ok = exact and res < _TOL30
     # Parity of phi: odd (sym, h even) or even (asym, h odd).
     with mpmath.workdps(30):
         p = _printed_numbers(_printed(parity), *_POINTS[parity][0])
-        phi = _ref_phi(p, parity)
+        phi = _ref_phi(p, parity) if solution is None else _phi_of_solution(solution, p)
         sv = mpmath.mpf("1.234")
         parity_defect = float(abs(phi(-sv) + phi(sv))) if parity == "sym" else float(abs(phi(-sv) - phi(sv)))
     ev = {"exact_ode_residuals_with_printed_parameters": [sp.sstr(r1), sp.sstr(r2)],
@@ -362,25 +442,26 @@ def _sol_outcome(parity):
 
 
 @claim("sol-hinged-localized-sym", SEC, "phi = 4 atan[A cn(beta s, k_f) sn(omega+ s, k_g+)] solves Eq. (main-equation)",
-       paper=lambda: paper_sol("sym"))
-def _sol_sym(ctx):
-    ok, ev = _sol_outcome("sym")
+       paper=lambda: paper_sol("sym"), mutation=perturb())
+def _sol_sym(ctx, paper):
+    ok, ev = _sol_outcome("sym", paper)
     return Outcome("holds" if ok else "wrong", "solves Eq. (main-equation) with Ptilde = 2 - 4 mu", ev,
                    corrected=None if ok else "does not solve Eq. (main-equation)")
 
 
 @claim("sol-hinged-localized-asym", SEC, "phi = 4 atan[A cn(beta s, k_f) cn(omega- s, k_g-)] solves Eq. (main-equation)",
-       paper=lambda: paper_sol("asym"))
-def _sol_asym(ctx):
-    ok, ev = _sol_outcome("asym")
+       paper=lambda: paper_sol("asym"), mutation=perturb())
+def _sol_asym(ctx, paper):
+    ok, ev = _sol_outcome("asym", paper)
     return Outcome("holds" if ok else "wrong", "solves Eq. (main-equation) with Ptilde = 2 - 4 mu", ev,
                    corrected=None if ok else "does not solve Eq. (main-equation)")
 
 
-@claim("sol-hinged-localized", SEC, "the two families (sym/asym) are exact solutions, symmetric and antisymmetric")
-def _sol(ctx):
-    a, ea = _sol_outcome("sym")
-    b, eb = _sol_outcome("asym")
+@claim("sol-hinged-localized", SEC, "the two families (sym/asym) are exact solutions, symmetric and antisymmetric",
+       paper=paper_sol_both, mutation=perturb(at="asym"))
+def _sol(ctx, paper):
+    a, ea = _sol_outcome("sym", paper["sym"])
+    b, eb = _sol_outcome("asym", paper["asym"])
     ok = a and b
     return Outcome("holds" if ok else "wrong", "both families solve Eq. (main-equation); phi odd / even",
                    {"sym": ea, "asym": eb}, corrected=None if ok else "see the parity claims")
@@ -406,11 +487,18 @@ def _param_outcome(name, parity, printed, derived, is_modulus):
     return sq and diff < 1e-25, ev
 
 
-def _param_claim(name, parity, printed_name, attr, is_modulus):
+def _with_printed(parity, printed_name, value):
+    """The printed parameters of ``parity`` with the one built by ``printed_name`` replaced by ``value``."""
+    key = {name: k for k, name in _PRINTED_NAMES[parity].items()}[printed_name]
+    return tuple((k, value if k == key else v) for k, v in _printed(parity))
+
+
+def _param_claim(name, parity, printed_name, attr, is_modulus, paper):
     hp = AA.hinged_parameters(parity)
     derived = getattr(hp, attr)
-    ok, ev = _param_outcome(name, parity, globals()[printed_name](), derived, is_modulus)
-    res = _sol_outcome_data(parity)[2]
+    ok, ev = _param_outcome(name, parity, paper, derived, is_modulus)
+    # the numeric residual confirms an exact agreement; after a disagreement it would decide nothing
+    res = _sol_outcome_data(parity, _with_printed(parity, printed_name, paper))[2] if ok else float("nan")
     ev["numeric_main_equation_residual_with_printed_parameters_30dps"] = res
     ev["route"] = ("coefficient matching of Eq. (f-and-g2) with the quartics of cn and "
                    + hp.g_kind + " (solved from the Jacobi normal form), solved for kappa, mu, lambda, omega^2, "
@@ -431,9 +519,9 @@ def _kg_reality_note(parity):
 
 
 def _make_param_claim(cid, statement, name, parity, printed_name, attr, is_modulus):
-    @claim(cid, SEC, statement, paper=lambda: globals()[printed_name]())
-    def _check(ctx):
-        ok, label, ev = _param_claim(name, parity, printed_name, attr, is_modulus)
+    @claim(cid, SEC, statement, paper=lambda: globals()[printed_name](), mutation=perturb())
+    def _check(ctx, paper):
+        ok, label, ev = _param_claim(name, parity, printed_name, attr, is_modulus, paper)
         if attr == "kg2":
             ev["reality"] = _kg_reality_note(parity)
         if attr == "mu":
@@ -458,12 +546,13 @@ _make_param_claim("kf-hinged", "k_f = A/(1 + A^2) (1 + A^2 + beta^-2)^(1/2)", "k
 _make_param_claim("mu-hinged", "mu = (2 A^2 + (A^4 - 1) beta^2)/(1 + A^2)^2", "mu", "sym", "paper_mu", "mu", None)
 
 
-@claim("parameters-hinged", SEC, "matching fixes omega, k_g, k_f, mu (and kappa, lambda) as functions of A and beta")
-def _parameters(ctx):
+@claim("parameters-hinged", SEC, "matching fixes omega, k_g, k_f, mu (and kappa, lambda) as functions of A and beta",
+       paper=paper_parameters, mutation=perturb(at=("asym", "k_g")))
+def _parameters(ctx, paper):
     rows, ok = {}, True
     for parity in ("sym", "asym"):
         hp = AA.hinged_parameters(parity)
-        pr = dict(_printed(parity))
+        pr = dict(paper[parity])
         checks = {
             "omega^2": sp.simplify(sp.expand(pr["omega"] ** 2) - hp.omega2) == 0,
             "k_g^2": sp.simplify(sp.expand(pr["k_g"] ** 2) - hp.kg2) == 0,
@@ -474,7 +563,8 @@ def _parameters(ctx):
         rows[parity] = {"printed_vs_derived (modulus reading)": checks,
                         "kappa (not printed)": sp.sstr(hp.kappa), "lambda (not printed)": sp.sstr(hp.lam),
                         "Ptilde = 2 - 4 mu": sp.sstr(hp.Ptilde)}
-    res = max(_sol_outcome_data("sym")[2], _sol_outcome_data("asym")[2])
+    # the numeric residual confirms an exact agreement; after a disagreement it would decide nothing
+    res = max(_sol_outcome_data(par, tuple(paper[par].items()))[2] for par in ("sym", "asym")) if ok else float("nan")
     ok = ok and res < _TOL30
     return Outcome("holds" if ok else "wrong", "six equations, unique solution; printed four agree (k as modulus)",
                    {"by_parity": rows, "numeric_main_equation_residual_30dps": res,
@@ -487,8 +577,8 @@ def _parameters(ctx):
 _BC_SAMPLES = [("0.1", "5.5"), ("0.15", "5.5"), ("0.3", "3.5"), ("0.2", "10.5"), ("0.05", "10.5")]
 
 
-def _bc_table():
-    return _bc_table_for(_printed("sym"), paper_beta_eq())
+def _bc_table(beta_eq=None):
+    return _bc_table_for(_printed("sym"), paper_beta_eq() if beta_eq is None else tuple(beta_eq))
 
 
 @cache
@@ -522,17 +612,17 @@ def _bc_table_for(printed, beta_eq):
 
 
 @claim("beta-eq", SEC, "dn(x) sn(x) sn(y)/(cn(x) cn(y) dn(y)) = y/x, x = beta L/2, y = omega+ L/2 (phi'(L/2) = 0)",
-       paper=paper_beta_eq)
-def _beta_eq(ctx):
+       paper=paper_beta_eq, mutation=perturb(at=1))
+def _beta_eq(ctx, paper):
     sc = AA.slope_condition("sym")
-    lhs_p, rhs_p = paper_beta_eq()
+    lhs_p, rhs_p = paper
     lhs_p = lhs_p.subs({_kf**2: AA.m_f, _kg**2: AA.m_g})
     exact_lhs = jacobi_reduce(sc["lhs"] - lhs_p) == 0
     exact_rhs = sp.simplify(rhs_p - y / x) == 0
     # The printed equation times x cn(x) cn(y) dn(y) is minus L/2 r'(L/2)/A.
     prod = jacobi_reduce(sp.expand((lhs_p - rhs_p) * x * cn(x, AA.m_f) * cn(y, AA.m_g) * dn(y, AA.m_g)))
     ratio = sp.simplify(prod / jacobi_reduce(sc["at_end"]))
-    rows = _bc_table()
+    rows = _bc_table(paper)
     worst_eq = max(r["beta_eq_defect"] for r in rows)
     worst_slope = max(abs(r["phi'(L/2)"]) for r in rows)
     asym = AA.slope_condition("asym")
@@ -608,8 +698,9 @@ def _counterexample(Lr, parity="sym"):
 
 @claim("text:appA-bc-impossible", SEC,
        "phi'(L/2) and phi'''(L/2) cannot vanish simultaneously for the same beta: both hinged conditions cannot be met",
-       kind="text")
-def _bc_impossible(ctx):
+       kind="text", paper=paper_bc_impossible, corrected=corrected_bc_impossible,
+       mutation=negate(at="generic_fold_root_doubly_hinged"))
+def _bc_impossible(ctx, paper):
     rows = _bc_table()
     generic_nonzero = all(abs(r["phi'''(L/2)"]) > 1e-6 for r in rows)
     exact_nodes = _node_values_zero("sym") and _node_values_zero("asym")
@@ -625,6 +716,12 @@ def _bc_impossible(ctx):
               Lr: round(math.sqrt(N**2 / (N - 1) ** 2 - 1), 4) for Lr, N in (("3.5", 7), ("5.5", 11), ("10.5", 21))},
           "estimate": "omega ~ 1/sqrt(1 + A^2) = (N - 1)/N for L = N lambda/2 (y = (N - 1) pi/2); tests converge "
                       "all three and an antisymmetric one"}
+    derived = {"doubly_hinged_solutions_exist": bool(exact_nodes and ce_ok),
+               "generic_fold_root_doubly_hinged": not generic_nonzero}
+    ev["derived"], ev["printed"] = derived, dict(paper)
+    if derived == dict(paper):
+        return Outcome("holds", "the third derivative of phi is nonzero at the generic fold root; doubly hinged solutions "
+                       + ("exist at isolated amplitudes" if derived["doubly_hinged_solutions_exist"] else "do not exist"), ev)
     if generic_nonzero and exact_nodes and ce_ok:
         c = ce[0]
         return Outcome("wrong", "phi''' != 0 at the beta of Eq. (beta-eq) for generic A, but both vanish on a discrete set of A",
@@ -713,17 +810,29 @@ def _plot_fig08(ctx, name="fig08_boundary_height.png"):
     return name
 
 
-@claim("fig08", SEC, "h(+-L/2)/h(0) of the symmetric exact solution against Delta/lambda; dots at Delta_F/lambda", kind="caption")
-def _fig08(ctx):
+@claim("fig08", SEC, "h(+-L/2)/h(0) of the symmetric exact solution against Delta/lambda; dots at Delta_F/lambda", kind="caption",
+       paper=paper_fig08, mutation=negate(at="with_L"))
+def _fig08(ctx, paper):
+    dots_at = sp.lambdify(_r, paper["Delta_F/lambda"])
+    _, rel, _ = paper["with_L"]
     curves = {Lr: [{"A": round(a, 4), "Delta/lambda": round(d, 6), "h(L/2)/h(0)": float(f"{h:.6g}")} for a, d, h in _fig_curve(Lr)]
               for Lr in _FIG_L}
-    dots = {Lr: {"Delta_F/lambda": 1 / float(Lr), "h(L/2)/h(0)": _at_delta(Lr)[2]} for Lr in _FIG_L}
-    finite = all(abs(p["h(L/2)/h(0)"]) > 1e-4 for Lr in _FIG_L for p in curves[Lr] if p["Delta/lambda"] <= 1 / float(Lr))
+    # the dots: the solution at the transcribed Delta_F/lambda (the float64 solve at that displacement)
+    dots = {}
+    for Lr in _FIG_L:
+        at = float(dots_at(float(Lr)))
+        is_DF = abs(at - AA.delta_F(2 * math.pi * float(Lr)) / (2 * math.pi)) < 1e-12
+        dots[Lr] = {"Delta_F/lambda": at, "h(L/2)/h(0)": _at_delta(Lr)[2] if is_DF else _at_delta(Lr, repr(at))[2],
+                    "_is_Delta_F": is_DF}
+    dots_are_DF = all(d.pop("_is_Delta_F") for d in dots.values())
+    finite = all(abs(p["h(L/2)/h(0)"]) > 1e-4 for Lr in _FIG_L for p in curves[Lr]
+                 if p["Delta/lambda"] <= dots[Lr]["Delta_F/lambda"]) == paper["finite_below_Delta_F"]
     # "h(+-L/2)/h(0) decreases as L increases": at the dots and at fixed Delta/lambda.
     # Delta/lambda = 0.08 lies below every Delta_F/lambda = lambda/L of the three lengths.
     fixed = {dl: {Lr: _at_delta(Lr, dl)[2] for Lr in _FIG_L} for dl in ("0.08",)}
-    dec_dots = all(abs(dots[a]["h(L/2)/h(0)"]) > abs(dots[b]["h(L/2)/h(0)"]) for a, b in itertools.pairwise(_FIG_L))
-    dec_fixed = all(abs(v[a]) > abs(v[b]) for v in fixed.values() for a, b in itertools.pairwise(_FIG_L))
+    dec_dots = all(relation_holds(abs(dots[b]["h(L/2)/h(0)"]), rel, abs(dots[a]["h(L/2)/h(0)"]))
+                   for a, b in itertools.pairwise(_FIG_L))
+    dec_fixed = all(relation_holds(abs(v[b]), rel, abs(v[a])) for v in fixed.values() for a, b in itertools.pairwise(_FIG_L))
     cert = _certify_5p5()
     cert_ok = abs(cert["Delta_minus_Delta_F_30dps"]) < 1e-10 and abs(float(cert["h_ratio_30dps"]) - cert["h_ratio_float64"]) < 1e-10 \
         and abs(cert["h(L/2)_closed_minus_quadrature"]) < _TOL30
@@ -739,22 +848,23 @@ def _fig08(ctx):
     plot = _plot_fig08(ctx)
     if plot:
         ev["plot"] = plot
-    ok = finite and dec_dots and dec_fixed and cert_ok
+    ok = dots_are_DF and finite and dec_dots and dec_fixed and cert_ok
     ev["finite_below_Delta_F"], ev["decreases_with_L_at_dots"], ev["decreases_with_L_at_fixed_Delta"] = finite, dec_dots, dec_fixed
+    ev["dots_at_Delta_F"] = dots_are_DF
     return Outcome("holds" if ok else "wrong", "curves reproduced; finite boundary height, decreasing with L", ev,
                    corrected=None if ok else "see the curves")
 
 
 @claim("text:fig08-0.279", SEC, "the wrinkle region is delimited by h(+-L/2)/h(0) = 0.279 Delta_F/lambda = 0.279 lambda/L",
-       kind="caption")
-def _fig08_law(ctx):
+       kind="caption", paper=paper_fig08_law, corrected=corrected_fig08_law, mutation=scale(0.05, at="c"))
+def _fig08_law(ctx, paper):
     rows = {}
     for Lr in _LAW_L:
         a, m1, hr = _at_delta(Lr)
         rows[Lr] = {"A": a, "1-k_f^2": m1, "h(L/2)/h(0)": hr, "c = h(L/2)/h(0) L/lambda": hr * float(Lr)}
     cs = [abs(r["c = h(L/2)/h(0) L/lambda"]) for r in rows.values()]
     fig_cs = [abs(rows[Lr]["c = h(L/2)/h(0) L/lambda"]) for Lr in _FIG_L]
-    dev = max(abs(c / 0.279 - 1) for c in fig_cs)
+    dev = max(abs(c / paper["c"] - 1) for c in fig_cs)
     signs = {Lr: int(np.sign(rows[Lr]["h(L/2)/h(0)"])) for Lr in _LAW_L}
     pattern = all(signs[Lr] == (-1) ** ((round(2 * float(Lr)) - 1) // 2) for Lr in _LAW_L)
     cert = _certify_5p5()
@@ -763,7 +873,14 @@ def _fig08_law(ctx):
           "sign_pattern_(-1)^((N-1)/2)": pattern, "certificate_L5.5_30dps": cert,
           "route": "Delta(A) = Delta_F = 4 pi^2/L solved on the fold branch (float64 Brent on A, Gauss-Legendre "
                    "quadrature of 8 r^2/(1 + r^2)^2); L/lambda = 5.5 recomputed at 30 digits"}
+    # 1 %: the law is read off a figure over three lengths; the deviation itself is reported
     mag_ok = dev < 0.01 and abs(float(cert["h_ratio_30dps"]) - cert["h_ratio_float64"]) < 1e-10
+    sign_rule = sp.sympify(paper["sign"])
+    as_printed = all(signs[Lr] == sp.sympify(sign_rule.subs(_N, round(2 * float(Lr)))) for Lr in _LAW_L)
+    ev["printed_sign_rule"] = sp.sstr(sign_rule)
+    if mag_ok and as_printed:
+        return Outcome("holds", "h(+-L/2)/h(0) at Delta_F = c lambda/L with the transcribed sign, c = "
+                       + ", ".join(f"{c:.4f}" for c in cs), ev)
     if mag_ok and pattern:
         return Outcome("holds-with-correction", "|h(+-L/2)/h(0)| at Delta_F = c lambda/L, c = "
                        + ", ".join(f"{c:.4f}" for c in cs) + " for L/lambda = " + ", ".join(_LAW_L), ev,

@@ -23,7 +23,7 @@ import sympy as sp
 
 from asymptotics import appendix_b as AB
 
-from .base import Outcome, claim
+from .base import Outcome, claim, perturb
 
 SEC = "sec_acc_df_pf"
 _y = AB.y
@@ -37,6 +37,29 @@ LENGTHS = (2, 2.5, 3, 3.5, 4, 5, 6, 7, 8, 10, 12, 15, 20, 25, 30, 40, 50, 60, 70
 def paper_deltaDP_asymp():
     """Eq. (deltaDP-asymp): (leading term, order of the remainder) for delta_Delta and delta_P, in y = lambda/L."""
     return {"delta_Delta": (sp.Rational(3, 4) * _y**2, 4), "delta_P": (sp.Rational(3, 4) * _y**4, 6)}
+
+
+_Dbar, _DF, _Pt, _PF = sp.symbols("Delta_bar Delta_F P_tilde P_F", positive=True)
+
+
+def paper_def_deltaD():
+    """Eq. (def-deltaD): delta_Delta = (Delta(k_bar) - Delta_F)/Delta(k_bar)."""
+    return (_Dbar - _DF) / _Dbar
+
+
+def paper_def_deltaP():
+    """Eq. (def-deltaP): delta_P = (P(k_tilde) - P_F)/P(k_tilde)."""
+    return (_Pt - _PF) / _Pt
+
+
+def paper_def_delta():
+    """Eqs. (def-delta): both definitions."""
+    return {"delta_Delta": paper_def_deltaD(), "delta_P": paper_def_deltaP()}
+
+
+def paper_fig10():
+    """Fig. 10: the leading terms of Eq. (deltaDP-asymp) agree with the numbers for L/lambda >= 2."""
+    return {"delta_Delta": sp.Rational(3, 4) * _y**2, "delta_P": sp.Rational(3, 4) * _y**4}
 
 
 def paper_critical_values(Lv):
@@ -136,10 +159,50 @@ def _deltaD_wellposed():
     }
 
 
-@claim("def-deltaD", SEC, "delta_Delta = (Delta(k_bar) - Delta_F)/Delta(k_bar) with P(k_bar) = P_F", kind="definition")
-def _def_deltaD(ctx):
+@lru_cache(maxsize=None)
+def _on_branch_point():
+    """A point put on the branch (k^2 = 0.09, L = 7 pi): (Delta_bar, Delta_F, P_tilde, P_F) at 40 digits."""
+    with mpmath.workdps(40):
+        mc = mpmath.mpf("0.09")
+        Lv = 7 * mpmath.pi
+        PF, DF = periodic_P(mc), periodic_Delta(mc, Lv)
+        mlo, _ = m_min(40)
+        mb = mpmath.findroot(lambda mm: periodic_P(mm) - PF, (mpmath.mpf(0), mlo), solver="illinois")
+        mt = mpmath.findroot(lambda mm: periodic_Delta(mm, Lv) - DF, (mpmath.mpf(0), mpmath.mpf("0.99")), solver="illinois")
+        return periodic_Delta(mb, Lv), DF, periodic_P(mt), PF
+
+
+def _definition_values(expr, L_over_lambda):
+    """The transcribed definition at the branch point (must vanish) and at L/lambda (from the certified roots)."""
+    f = sp.lambdify((_Dbar, _DF, _Pt, _PF), expr, "mpmath")
+    with mpmath.workdps(40):
+        on = f(*_on_branch_point())
+        d = certified_deltas(L_over_lambda)
+        Lv = 2 * mpmath.pi * mpmath.mpf(L_over_lambda)
+        PF, DF = paper_critical_values(Lv)
+        at = f(periodic_Delta(d["m_bar"], Lv), DF, periodic_P(d["m_tilde"]), PF)
+    return on, at
+
+
+def _definition_consistent(expr, key):
+    """The definition vanishes on the branch and, at L/lambda = 100, gives the leading term 3 w/4 or 3 w^2/4 of the series."""
+    on, at = _definition_values(expr, 100)
+    lead = sp.Poly(AB.delta_series_in_y(4)[key], _y)
+    deg = min(mon[0] for mon in lead.monoms())
+    asym = float(lead.coeff_monomial(_y**deg)) / 100.0**deg
+    # at L/lambda = 100 the next term is (lambda/L)^2 smaller: 1e-3 relative leaves a margin of 10
+    rel = abs(float(at) / asym - 1)
+    return abs(on) < 1e-30 and rel < 1e-3, {"on_branch": float(on), "at_L/lambda=100": float(at),
+                                             "leading_term_at_100": asym, "rel_diff": rel}
+
+
+@claim("def-deltaD", SEC, "delta_Delta = (Delta(k_bar) - Delta_F)/Delta(k_bar) with P(k_bar) = P_F", kind="definition",
+       paper=paper_def_deltaD, mutation=perturb())
+def _def_deltaD(ctx, paper):
     ev = _deltaD_wellposed()
     ok = ev.pop("_ok")
+    consistent, ev["transcribed_definition"] = _definition_consistent(paper, "delta_Delta")
+    ok = ok and consistent
     ev["statement"] = ("P(k) decreases from P(0) = 2 to P_min at k_min, then increases to infinity; P_F = 2 - 2 (lambda/L)^2 "
                        "has a root iff L/lambda >= L*/lambda, exactly one on [0, k_min) (k_bar, the branch through k = 0, "
                        "and the only one with k < 1/sqrt(2)), and a second one on (k_min, 1) that the definition must exclude")
@@ -168,31 +231,29 @@ def _deltaP_wellposed():
     }
 
 
-@claim("def-deltaP", SEC, "delta_P = (P(k_tilde) - P_F)/P(k_tilde) with Delta(k_tilde) = Delta_F", kind="definition")
-def _def_deltaP(ctx):
+@claim("def-deltaP", SEC, "delta_P = (P(k_tilde) - P_F)/P(k_tilde) with Delta(k_tilde) = Delta_F", kind="definition",
+       paper=paper_def_deltaP, mutation=perturb())
+def _def_deltaP(ctx, paper):
     ev = _deltaP_wellposed()
     ok = ev.pop("_ok")
+    consistent, ev["transcribed_definition"] = _definition_consistent(paper, "delta_P")
+    ok = ok and consistent
     return Outcome("holds" if ok else "wrong", "k_tilde exists and is unique for L > lambda/sqrt(2) (Delta/L strictly increasing)",
                    ev, corrected=None if ok else "Delta(k) not monotone")
 
 
 @claim("def-delta", SEC, "delta_Delta, delta_P from the periodic branch at P = P_F and Delta = Delta_F; both vanish for the exact values",
-       kind="definition")
-def _def_delta(ctx):
+       kind="definition", paper=paper_def_delta, mutation=perturb(at="delta_P"))
+def _def_delta(ctx, paper):
     evD = _deltaD_wellposed()
     evP = _deltaP_wellposed()
     okD, okP = evD.pop("_ok"), evP.pop("_ok")
     # if (Delta_F, P_F) were a point of the branch, uniqueness would force k_bar = k_tilde and both deltas to 0
-    with mpmath.workdps(40):
-        mc = mpmath.mpf("0.09")
-        Lv = 7 * mpmath.pi
-        PF, DF = periodic_P(mc), periodic_Delta(mc, Lv)
-        mlo, _ = m_min(40)
-        mb = mpmath.findroot(lambda mm: periodic_P(mm) - PF, (mpmath.mpf(0), mlo), solver="illinois")
-        mt = mpmath.findroot(lambda mm: periodic_Delta(mm, Lv) - DF, (mpmath.mpf(0), mpmath.mpf("0.99")), solver="illinois")
-        dD = (periodic_Delta(mb, Lv) - DF) / periodic_Delta(mb, Lv)
-        dP = (periodic_P(mt) - PF) / periodic_P(mt)
+    dD, _ = _definition_values(paper["delta_Delta"], 100)
+    dP, _ = _definition_values(paper["delta_P"], 100)
     zero = abs(dD) < 1e-35 and abs(dP) < 1e-35
+    okD = okD and _definition_consistent(paper["delta_Delta"], "delta_Delta")[0]
+    okP = okP and _definition_consistent(paper["delta_P"], "delta_P")[0]
     ok = okD and okP and zero
     ev = {"def-deltaD": evD, "def-deltaP": evP,
           "on-branch_point_k^2=0.09_L=7pi": {"delta_Delta": float(dD), "delta_P": float(dP)},
@@ -223,10 +284,10 @@ def _truncation_table(key, series_y, rs=(10, 20, 50, 100), orders=(1, 2, 3, 4, 5
 
 
 @claim("deltaDP-asymp", SEC, "delta_Delta = 3 lambda^2/(4 L^2) + O(lambda^4/L^4); delta_P = 3 lambda^4/(4 L^4) + O(lambda^6/L^6)",
-       paper=paper_deltaDP_asymp)
-def _deltaDP_asymp(ctx):
+       paper=paper_deltaDP_asymp, mutation=perturb(at=("delta_Delta", 0)))
+def _deltaDP_asymp(ctx, paper):
     ser = AB.delta_series_in_y(SERIES_ORDER)
-    printed = paper_deltaDP_asymp()
+    printed = paper
     ev = {"series_in_w=(lambda/L)^2": {k: sp.sstr(AB.delta_series(SERIES_ORDER)[k]) + f" + O(w^{SERIES_ORDER + 1})"
                                        for k in ("delta_Delta", "delta_P")}}
     ok = True
@@ -293,17 +354,22 @@ def _plot_fig10(ctx, table, name="fig10_deltas.png"):
 
 
 @claim("fig10", SEC, "delta_Delta and delta_P against L/lambda (numerical, from Eqs. def-delta) agree well with Eq. (deltaDP-asymp) "
-       "even when L/lambda is not so large", kind="caption")
-def _fig10(ctx):
+       "even when L/lambda is not so large", kind="caption", paper=paper_fig10, mutation=perturb(at="delta_P"))
+def _fig10(ctx, paper):
     table = {r: certified_deltas(r) for r in LENGTHS}
+    fD = sp.lambdify(_y, paper["delta_Delta"], "mpmath")
+    fP = sp.lambdify(_y, paper["delta_P"], "mpmath")
+
+    def ratios(r):
+        yv = 1 / mpmath.mpf(r)
+        return float(fD(yv) / table[r]["delta_Delta"]), float(fP(yv) / table[r]["delta_P"])
+
     rows = {}
     for r in (2, 3, 5, 10, 100):
-        w = mpmath.mpf(1) / mpmath.mpf(r) ** 2
-        rows[r] = {"asymptotic/numeric delta_Delta": float(0.75 * w / table[r]["delta_Delta"]),
-                   "asymptotic/numeric delta_P": float(0.75 * w**2 / table[r]["delta_P"])}
+        a, b = ratios(r)
+        rows[r] = {"asymptotic/numeric delta_Delta": a, "asymptotic/numeric delta_P": b}
     worst_small = max(abs(1 - v) for r in (2, 3) for v in rows[r].values())
-    worst_5 = max(abs(1 - v) for r in LENGTHS if r >= 5 for v in (
-        float(0.75 / mpmath.mpf(r) ** 2 / table[r]["delta_Delta"]), float(0.75 / mpmath.mpf(r) ** 4 / table[r]["delta_P"])))
+    worst_5 = max(abs(1 - v) for r in LENGTHS if r >= 5 for v in ratios(r))
     ev = {"ratios_asymptotic_over_numeric": rows,
           "max_|1 - ratio|_for_L/lambda_in_{2,3}": worst_small,
           "max_|1 - ratio|_for_L/lambda>=5": worst_5,

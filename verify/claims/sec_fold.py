@@ -19,6 +19,7 @@ that share nothing with the engine:
 
 from __future__ import annotations
 
+from functools import lru_cache
 
 import mpmath
 import numpy as np
@@ -28,8 +29,7 @@ from asymptotics import model as M
 from asymptotics import multiscale as MS
 from asymptotics.multiscale import S, eps, k_c
 
-from ..references.stability import null_mode
-from .base import Outcome, claim
+from .base import Outcome, claim, perturb, replace
 from .compare import compare
 
 SEC = "sec_fold"
@@ -173,10 +173,11 @@ def _num_ok(res):
     return res["exact"] and res["max_rel_diff"] < 1e-25
 
 
-@claim("multiplescale", SEC, "h = cos(k_c s) sum_j eps^j H_j(eps s) ~ eps cos(k_c s) H_1(eps s)", paper=paper_multiplescale)
-def _multiplescale(ctx):
+@claim("multiplescale", SEC, "h = cos(k_c s) sum_j eps^j H_j(eps s) ~ eps cos(k_c s) H_1(eps s)",
+       paper=lambda: paper_multiplescale(3), mutation=perturb())
+def _multiplescale(ctx, paper):
     derived = MS.Ansatz.default(3).h(_s, k_c)
-    res = compare(derived, paper_multiplescale(3))
+    res = compare(derived, paper)
     no = MS.next_order()
     from asymptotics import periodic as PB
 
@@ -209,12 +210,12 @@ def _multiplescale(ctx):
     return Outcome("wrong", sp.sstr(derived), ev, corrected="see evidence")
 
 
-@claim("def-eps", SEC, "eps = (P_W - P)^(1/2), P_W = 2", kind="definition", paper=paper_def_eps)
-def _def_eps(ctx):
+@claim("def-eps", SEC, "eps = (P_W - P)^(1/2), P_W = 2", kind="definition", paper=paper_def_eps, mutation=perturb())
+def _def_eps(ctx, paper):
     nc = MS.neutral_curve()
     e = sp.Symbol("e", positive=True)
     derived = sp.solve(sp.Eq(M.P, MS.load_series(nc["P_W"]).subs(eps, e)), e)[0]
-    res = compare(derived, paper_def_eps(), ranges={sp.Symbol("P_0", real=True): (0.0, 1.9)})
+    res = compare(derived, paper, ranges={sp.Symbol("P_0", real=True): (0.0, 1.9)})
     lo = MS.leading_order()
     g4 = sp.expand(lo.G1)
     balance = {
@@ -236,12 +237,11 @@ def _def_eps(ctx):
 @claim(
     "text:G0-PW-kc", SEC,
     "leading order: P_W = 2 and k_c = 1 (lambda = 2 pi) without any constraint on H_1; G_0 = 0",
-    kind="text",
+    kind="text", paper=paper_G0_values, mutation=perturb(at="P_W"),
 )
-def _g0(ctx):
+def _g0(ctx, paper):
     nc = MS.neutral_curve()
     lo = MS.leading_order()
-    paper = paper_G0_values()
     # numeric: the quadratic energy per length of h = A cos(k s) by quadrature at small A
     with mpmath.workdps(30):
         A, kk, PP = mpmath.mpf("1e-8"), mpmath.mpf("1.3"), mpmath.mpf("1.7")
@@ -270,12 +270,10 @@ def _g0(ctx):
     return Outcome("holds" if ok else "wrong", "P_W = 2, k_c = 1, G_0 = 0", ev, corrected=None if ok else "see evidence")
 
 
-@claim("energy4", SEC, "G_1 = 1/2 int (H_1'^2 - H_1^4/16 + H_1^2/4) ds", paper=paper_energy4)
-def _energy4(ctx):
+@lru_cache(maxsize=None)
+def _energy4_numerics():
+    """Full-G quadratures against the engine's G_1 (independent of the transcription; cached)."""
     lo = MS.leading_order()
-    derived = lo.G1
-    res = compare(derived, paper_energy4(), allow_factor=True)
-    # numbers: the uniform wrinkle H_1 = sqrt(2) and a modulated envelope
     rows = []
     with mpmath.workdps(30):
         sq2 = mpmath.sqrt(2)
@@ -293,16 +291,41 @@ def _energy4(ctx):
             e = tau / (N * mpmath.pi)
             G = _certified_full_G(e, N, terms, 2 - e**2)
             G1_derived = engine_G(ex, e, tau, {H1: env}, 4)
-            mod.append({"N": N, "eps": float(e), "G_full / (eps^4 G_1 derived)": float(G / G1_derived),
-                        "G_full / (eps^4 G_1 printed)": float(G / (G1_derived / 2))})
+            mod.append({"N": N, "eps": e, "G_full / (eps^4 G_1 derived)": float(G / G1_derived), "_G_full": G})
         landau = _landau_consistency(lo.G1)
-    limit_ok = abs(rows[-1]["G/(L eps^4)"] - 0.25) < 1e-3 and abs(mod[-1]["G_full / (eps^4 G_1 derived)"] - 1) < 1e-3
+    return rows, mod, landau
+
+
+@claim("energy4", SEC, "G_1 = 1/2 int (H_1'^2 - H_1^4/16 + H_1^2/4) ds", paper=paper_energy4, mutation=perturb(),
+       corrected=lambda: 2 * paper_energy4())
+def _energy4(ctx, paper):
+    lo = MS.leading_order()
+    derived = lo.G1
+    res = compare(derived, paper, allow_factor=True)
+    rows, mod, landau = _energy4_numerics()
+    # the transcribed G_1 for the same envelope: eps^3 int g dS over one envelope period (trapezoid,
+    # exact for the trigonometric polynomial g(S) of degree < 64)
+    a_, b_ = sp.symbols("a_ b_")
+    g_paper = sp.lambdify((a_, b_), sp.sympify(paper).subs(H1.diff(S), b_).subs(H1, a_), "mpmath")
+    with mpmath.workdps(30):
+        tau = mpmath.mpf(3)
+        env = _cos_envelope(mpmath.mpf("1.2"), mpmath.mpf("0.5"), tau)
+        n_pts = 64
+        integral = mpmath.fsum(g_paper(env(-tau / 2 + i * tau / n_pts)[0], env(-tau / 2 + i * tau / n_pts)[1])
+                               for i in range(n_pts)) * tau / n_pts
+        mod = [{"N": row["N"], "eps": float(row["eps"]),
+                "G_full / (eps^4 G_1 derived)": row["G_full / (eps^4 G_1 derived)"],
+                "G_full / (eps^4 G_1 printed)": float(row["_G_full"] / (row["eps"] ** 3 * integral))} for row in mod]
+    # the full G of the uniform wrinkle tends to the derived G_W/(L eps^4) (1e-3: the O(eps^2) remainder at N = 101)
+    GW = float(lo.wrinkle_energy_per_length)
+    limit_ok = abs(rows[-1]["G/(L eps^4)"] - GW) < 1e-3 and abs(mod[-1]["G_full / (eps^4 G_1 derived)"] - 1) < 1e-3
+    printed_ok = abs(mod[-1]["G_full / (eps^4 G_1 printed)"] - 1) < 1e-3
     ev = {
         "route": "engine (expansion, fast average, integration by parts) vs transcription; full-G trapezoid quadrature",
         "comparison": res,
         "uniform_wrinkle_full_G": rows,
         "derived_G_W_per_L_eps4": sp.sstr(lo.wrinkle_energy_per_length),
-        "printed_G_W_per_L_eps4": sp.sstr(sp.nsimplify(paper_energy4().subs(H1, sp.sqrt(2)).doit())),
+        "printed_G_W_per_L_eps4": sp.sstr(sp.nsimplify(sp.sympify(paper).subs(H1, sp.sqrt(2)).doit())),
         "Sec_V_A_G_W": "G_W = L eps^4/4, consistent with the derived density, not with the printed one",
         "modulated_envelope_H=1.2+0.5cos(2piS/3)": mod,
         "boundary_term": sp.sstr(lo.boundary),
@@ -310,7 +333,7 @@ def _energy4(ctx):
         "note": "the prefactor does not affect Eq. (amplitude); the boundary term -H_1 H_1'/2 vanishes under Eq. (bcH); "
                 "Sec. V A (G_W and Eq. (Landau)) is computed with prefactor 1, so the 1/2 is confined to Eq. (energy4)",
     }
-    if _num_ok(res) and res["factor"] is None and limit_ok:
+    if _num_ok(res) and res["factor"] is None and limit_ok and printed_ok:
         return Outcome("holds", sp.sstr(derived), ev)
     if res["exact"] and res["factor"] == "2" and limit_ok:
         return Outcome("holds-with-correction", sp.sstr(derived), ev,
@@ -344,12 +367,12 @@ def _landau_consistency(g4, tau="8", m="0.01"):
             "ratio derived / Eq. (Landau)": float(dG / printed)}
 
 
-@claim("amplitude", SEC, "H_1'' + H_1^3/8 - H_1/4 = 0", paper=paper_amplitude)
-def _amplitude(ctx):
+@claim("amplitude", SEC, "H_1'' + H_1^3/8 - H_1/4 = 0", paper=paper_amplitude, mutation=perturb())
+def _amplitude(ctx, paper):
     lo = MS.leading_order()
     derived = lo.amplitude_equation
-    res = compare(derived, paper_amplitude())
-    raw = compare(lo.euler_lagrange, paper_amplitude(), allow_factor=True)
+    res = compare(derived, paper)
+    raw = compare(lo.euler_lagrange, paper, allow_factor=True)
     # numeric: the variational derivative of int g_4 dS by a finite difference in a bump direction
     with mpmath.workdps(30):
         Hs = lambda x: mpmath.mpf("1.1") + mpmath.mpf("0.3") * mpmath.cos(x)
@@ -376,8 +399,9 @@ def _amplitude(ctx):
     return Outcome("holds" if ok else "wrong", sp.sstr(derived) + " = 0", ev, corrected=None if ok else f"{sp.sstr(derived)} = 0")
 
 
-@claim("bcH", SEC, "h''(+-L/2) = 0 imposes H_1'(S = +-eps L/2) = 0", paper=paper_bcH)
-def _bcH(ctx):
+@claim("bcH", SEC, "h''(+-L/2) = 0 imposes H_1'(S = +-eps L/2) = 0", paper=paper_bcH,
+       mutation=replace(H1, why="H_1(+-eps L/2) = 0 instead of H_1' (a factor would not change the condition)"))
+def _bcH(ctx, paper):
     hc = MS.hinged_condition(1)
     Mi = hc["M"]
     out = {}
@@ -385,7 +409,7 @@ def _bcH(ctx):
     for sign in (1, -1):
         hv, hpp = hc["ends"][sign]["h"], hc["ends"][sign]["h''"]
         # the transcribed condition at the end S = +-eps L/2 = +-eps (2M + 1) pi/2
-        end_value = paper_bcH().subs(S, sign * eps * (2 * Mi + 1) * sp.pi / 2)
+        end_value = sp.sympify(paper).subs(S, sign * eps * (2 * Mi + 1) * sp.pi / 2)
         ratio = sp.simplify(hpp / end_value) if hpp != 0 else sp.S.Zero
         out[sign] = {"h": sp.sstr(hv), "h''": sp.sstr(hpp), "h''/H_1'(end)": sp.sstr(ratio)}
         ok = ok and hv == 0 and ratio != 0 and not sp.sympify(ratio).has(H1.func)
@@ -414,13 +438,19 @@ def _bcH(ctx):
     return Outcome("holds" if ok else "wrong", derived, ev, corrected=None if ok else "see evidence")
 
 
+def paper_next_order():
+    """Conclusion: the next order changes no conclusion and modifies Delta_F slightly, i.e. at relative O(lambda^2/L^2)."""
+    return {"conclusions_unchanged": True, "Delta_F_correction_order_in_lambda/L": 2}
+
+
 @claim(
     "text:next-order", "sec_discuss",
     "a higher-order theory (next order in eps) would not change the main conclusions; it would slightly "
     "modify quantitative predictions such as Delta_F",
-    kind="text",
+    kind="text", paper=paper_next_order, mutation=replace(1, at="Delta_F_correction_order_in_lambda/L",
+                                                          why="a correction of relative order lambda/L"),
 )
-def _next_order(ctx):
+def _next_order(ctx, paper):
     no = MS.next_order()
     from asymptotics import periodic as PB
 
@@ -433,7 +463,7 @@ def _next_order(ctx):
 
     DF = sp.lambdify(M.L, no.Delta_F)
     for N in (21, 41):
-        th = null_mode(N, "even")
+        th = ctx.null_mode(N, "even")
         e = th["eps"]
         Lv = N * np.pi
         rows.append({**th, "(eps L/tau0 - 1)/eps^2": (th["tau"] / float(t0) - 1) / e**2,
@@ -468,7 +498,13 @@ def _next_order(ctx):
                 "the transition for small eps; the next-order pair (P_F, Delta_F) lies on the exact wrinkle branch, which "
                 "removes the leading-order mismatch delta_Delta = 3 lambda^2/(4 L^2) of Appendix B",
     }
-    ok = wr_ok and thr_ok and rel_DF.has(L)
+    # the relative correction falls like (lambda/L)^p, p as transcribed: L^p times it tends to a nonzero constant
+    p_order = paper["Delta_F_correction_order_in_lambda/L"]
+    lead_coeff = sp.limit(rel_DF * L**p_order, L, sp.oo)
+    ev["Delta_F_relative_correction_times_L^p"] = sp.sstr(lead_coeff)
+    order_ok = bool(lead_coeff.is_finite and lead_coeff != 0)
+    unchanged = wr_ok and thr_ok
+    ok = unchanged == paper["conclusions_unchanged"] and order_ok and rel_DF.has(L)
     return Outcome(
         "holds" if ok else "wrong",
         f"Delta_F = {sp.sstr(no.Delta_F)}, P_F = {sp.sstr(no.P_F)}",

@@ -32,9 +32,10 @@ import sympy as sp
 from asymptotics import fold as F
 from asymptotics import periodic as PB
 from asymptotics.fold import L, S, eps, kappa, m, r, s
-from asymptotics.jacobi import E, K, dn, jacobi_epsilon, mpmath_epsilon
+from asymptotics.jacobi import E, K, dn, jacobi_epsilon
+from asymptotics.printing import lambdify
 
-from .base import Outcome, claim
+from .base import Outcome, agrees_with_printed, claim, negate, perturb, printed, relation_holds, replace, scale
 from .compare import compare
 
 SEC = "sec_fold"
@@ -150,6 +151,12 @@ def _profile_delta_here(mv, N):
 
 
 def _breather(q, quad_dps=None):
+    """The infinite-sheet fold at the ambient precision (cached per precision); see :func:`_breather_at`."""
+    return _breather_at(q, quad_dps, mpmath.mp.dps)
+
+
+@lru_cache(maxsize=None)
+def _breather_at(q, quad_dps, dps):
     """The infinite-sheet fold: phi, its residual in Eq. (main-equation), Delta, |h(0)|, Ptilde, h(s).
 
     Delta and h(0) are quadratures (nodes every pi up to where phi ~ exp(-q|s|) falls below the
@@ -157,6 +164,7 @@ def _breather(q, quad_dps=None):
     h = -(phi''' + (phi'^2/2 + Ptilde) phi'), which holds with zero constant for decaying tails.
     ``quad_dps`` lowers the precision of the long quadratures (small q).
     """
+    mpmath.mp.dps = dps  # the caller's precision (restored by its workdps)
     q = mpmath.mpf(q)
     k = mpmath.sqrt(1 - q**2)
 
@@ -222,19 +230,164 @@ def _paper_xi():
     return L / (2 * sp.sqrt(m) * K(m))
 
 
+_n = sp.Symbol("n", positive=True, integer=True)
+_hp = sp.Symbol("hp", real=True)  # h'(s) at one point
+_D = sp.Symbol("Delta", positive=True)  # the displacement, for relations written in it
+_DF = sp.Symbol("Delta_F", positive=True)
+
+
+def paper_amplitudesolution():
+    """Eq. (amplitudesolution): H_1 = 4 kappa dn(kappa S, m) and kappa(m)."""
+    return {"H1": _paper_H1(), "kappa": _paper_kappa()}
+
+
+def paper_twelve():
+    """Footnote on the twelve Jacobi functions: which give a physical envelope, and which coincide with which."""
+    return {"physical": ("dn",), "equivalent": {"dc": "dn"}}
+
+
+def corrected_twelve():
+    """The footnote corrected: three physical envelopes; dc, cd, nc coincide with dn, nd, cn (m -> 1 - m)."""
+    return {"physical": ("cn", "dn", "nd"), "equivalent": {"dc": "dn", "cd": "nd", "nc": "cn"}}
+
+
+def paper_higher_modes():
+    """Footnote: the modes kappa eps L = 2 n K(m) with n > 1 have higher energy than n = 1."""
+    return {"kappa eps L": 2 * _n * K(m), "assertion": ("energy of mode n > 1", ">", "energy of mode 1")}
+
+
+def paper_bcm():
+    """Eq. (bcm): kappa eps L = 2 K(m) (the right-hand side)."""
+    return 2 * K(m)
+
+
+def paper_delta_first_order():
+    """Sec. IV B: Delta ~ (1/2) int h'^2 ds, the leading integrand in h'."""
+    return _hp**2 / 2
+
+
+def paper_critical_disp():
+    """Eq. (critical-disp): Delta_F = Delta(m = 0) = 4 pi^2/L = lambda^2/L, and Delta(m) increases."""
+    return {"Delta_F": 4 * sp.pi**2 / L, "Delta_F_lambda": lam**2 / L, "monotone": ("dDelta/dm", ">", 0)}
+
+
+def paper_expansion_delta():
+    """Eq. (expansion-delta-loc): (Delta through m^2, order of the remainder)."""
+    return (4 * sp.pi**2 / L + sp.pi**2 * m**2 / (8 * L), 3)
+
+
+def paper_expansion_p():
+    """Eq. (expansion-p-loc): (P through m^2, order of the remainder)."""
+    return (2 - 8 * sp.pi**2 / L**2 - 3 * sp.pi**2 * m**2 / (4 * L**2), 3)
+
+
+def paper_p_delta_weak():
+    """Sec. IV B: P ~ 2 - 2 Delta_F/L - 6 (Delta - Delta_F)/L, x = (Delta - Delta_F)/L."""
+    return 2 - 2 * _DF / L - 6 * _x
+
+
+def paper_profile_m0():
+    """Sec. IV B: h = (4 pi/L) cos(s) at m = 0, the same as sqrt(2) eps cos(s)."""
+    return {"h": 4 * sp.pi / L * sp.cos(s), "h_eps": sp.sqrt(2) * eps * sp.cos(s)}
+
+
+def paper_a0a1_m():
+    """Eqs. (A0-A1-m) (commented out): A0, A1 through O(m)."""
+    return {"A0": 4 * sp.pi / L + sp.pi * m / L, "A1": 4 * sp.pi / L + sp.cos(2 * sp.pi**2 / L) * sp.pi * m / L}
+
+
+def paper_a0a1_delta():
+    """Eq. (A0-A1-delta): A0, A1 in x = (Delta - Delta_F)/L."""
+    return {"A0": 4 * sp.pi / L + 2 * sp.sqrt(2) * sp.sqrt(_x),
+            "A1": 4 * sp.pi / L + 2 * sp.sqrt(2) * sp.cos(2 * sp.pi**2 / L) * sp.sqrt(_x)}
+
+
+def paper_strong():
+    """Sec. IV B, m -> 1: Delta ~ (16/L) K(m), 2 - P ~ (16/L^2) K(m)^2."""
+    return {"Delta": 16 * K(m) / L, "2-P": 16 * K(m) ** 2 / L**2}
+
+
+def paper_p_infinite():
+    """Eq. (p-infinite): P = 2 - Delta^2/16 = 2 - (pi^2/4)(Delta/lambda)^2."""
+    return {"P": 2 - _D**2 / 16, "P_lambda": 2 - sp.pi**2 / 4 * (_D / lam) ** 2}
+
+
+def paper_profile_infinite():
+    """Sec. IV B, m -> 1: h = (Delta/2) cos(s)/cosh(s/xi), xi = 8/Delta."""
+    xi_ = sp.Symbol("xi", positive=True)
+    return {"h": (_D / 2) * sp.cos(s) / sp.cosh(s / xi_), "xi": 8 / _D, "_xi": xi_}
+
+
+def paper_a0m1():
+    """Eq. (A_0m1): A0 = Delta/2 as m -> 1."""
+    return _D / 2
+
+
+def paper_p_small():
+    """Eq. (P-small-wrinkles): P = 2(1 - Delta/L), A0 = 2 (Delta/L)^(1/2), h = A0 cos(s)."""
+    return {"P": 2 * (1 - PB.delta_ratio), "A0/sqrt(Delta/L)": sp.Integer(2), "shape": sp.cos(s)}
+
+
+def paper_p_above():
+    """Eq. (P-above-transition) with the values at the transition."""
+    return {"P": 2 * (1 - _DF / L) - 6 * _x, "A0": 2 * lam / L + 2 * sp.sqrt(2) * sp.sqrt(_x),
+            "h_F": 2 * lam / L * sp.cos(s), "Delta_F": lam**2 / L, "P_F": 2 - 2 * lam**2 / L**2}
+
+
+def paper_slopes():
+    """Sec. V B: dP/dDelta = -2/L at Delta_F^- and -6/L at Delta_F^+."""
+    return (-2 / L, -6 / L)
+
+
+def paper_m_exp():
+    """Sec. VI: M_exp = (1/2) sin^2(lambda pi/(2L)) m + ..., whose leading term in 1/L is pi^2 lambda^2 m/(8 L^2)."""
+    return {"coefficient_of_m": sp.Rational(1, 2) * sp.sin(lam * sp.pi / (2 * L)) ** 2,
+            "leading_in_1/L": sp.pi**2 * lam**2 / (8 * L**2)}
+
+
+def paper_m_exp_delta():
+    """Sec. VI: M_exp = (pi^2/sqrt(2)) (lambda/L) x^(1/2), x = (Delta - Delta_F)/L."""
+    return sp.pi**2 / sp.sqrt(2) * lam / L * sp.sqrt(_x)
+
+
+def paper_amplitude_predictions():
+    """Sec. VI: A/lambda below Delta_F (in delta = Delta/L), A0/lambda and A1/lambda above (in x)."""
+    return {"A/lambda": 1 / sp.pi * sp.sqrt(PB.delta_ratio),
+            "A0/lambda": lam / (sp.pi * L) + sp.sqrt(2) / sp.pi * sp.sqrt(_x),
+            "A1/lambda": lam / (sp.pi * L) + sp.sqrt(2) / sp.pi * sp.cos(2 * sp.pi**2 / L) * sp.sqrt(_x)}
+
+
+def paper_observed_critical():
+    """The commented-out footnote of Sec. VI, as printed."""
+    return {"kappa~^2": 4 * m * K(m) ** 2 / L**2, "observable_if": ("kappa~", "<=", "1/L"), "m*": printed("0.1"),
+            "P_F": {"relation": ">=", "factors": (printed("1.001"), printed("1.011")), "power_of_L": 1},
+            "Delta_F": {"relation": ">=", "factors": (printed("1.0035"), printed("1.0039"))}}
+
+
+def corrected_observed_critical():
+    """The footnote corrected: kappa~ >~ 1/L, P_F <~ ... 8 pi^2/L^2, lower Delta factor 1.00035."""
+    out = paper_observed_critical()
+    out["observable_if"] = ("kappa~", ">=", "1/L")
+    out["P_F"] = {"relation": "<=", "factors": (printed("1.001"), printed("1.011")), "power_of_L": 2}
+    out["Delta_F"] = {"relation": ">=", "factors": (printed("1.00035"), printed("1.0039"))}
+    return out
+
+
 # =========================================================================== Sec. IV A
-@claim("amplitudesolution", SEC, "H_1(S) = 4 kappa dn(kappa S, m), kappa = 1/(2 sqrt(2 - m))", paper=_paper_H1)
-def _amplitudesolution(ctx):
+@claim("amplitudesolution", SEC, "H_1(S) = 4 kappa dn(kappa S, m), kappa = 1/(2 sqrt(2 - m))",
+       paper=paper_amplitudesolution, mutation=perturb(at="kappa"))
+def _amplitudesolution(ctx, paper):
     b = _branch()
-    k_ok = sp.simplify(b.kappa - _paper_kappa()) == 0
-    A_ok = sp.simplify(b.A - 4 * b.kappa) == 0
-    # Numeric: residual of Eq. (amplitude) as printed, by mpmath.diff of mpmath's dn.
+    k_ok = sp.simplify(b.kappa - paper["kappa"]) == 0
+    # the printed H_1 with the derived kappa: the same function of S
+    A_ok = sp.simplify(paper["H1"].subs(kappa, b.kappa) - b.H1) == 0
+    # Numeric: residual of Eq. (amplitude) as printed, for the transcribed H_1 and kappa, by mpmath.diff.
+    Hp = lambdify((S, m), paper["H1"].subs(kappa, paper["kappa"]), "mpmath")
     worst = 0.0
     with mpmath.workdps(30):
         for mv, Sv in (("0.05", "0.7"), ("0.3", "-2.2"), ("0.8", "4.1")):
             mv = mpmath.mpf(mv)
-            kap = 1 / (2 * mpmath.sqrt(2 - mv))
-            H = lambda x: 4 * kap * mpmath.ellipfun("dn", kap * x, m=mv)  # noqa: E731
+            H = lambda x, mv=mv: Hp(x, mv)  # noqa: E731
             x0 = mpmath.mpf(Sv)
             res = mpmath.diff(H, x0, 2) + H(x0) ** 3 / 8 - H(x0) / 4
             worst = max(worst, float(abs(res)))
@@ -248,8 +401,27 @@ def _amplitudesolution(ctx):
 
 @claim("footnote:jacobi-twelve", SEC,
        "of the twelve Jacobi functions only dn gives a physical envelope; dc gives the same; cn's amplitude decreases "
-       "with displacement; the nine others diverge with L and/or are odd", kind="footnote")
-def _twelve(ctx):
+       "with displacement; the nine others diverge with L and/or are odd", kind="footnote",
+       paper=paper_twelve, corrected=corrected_twelve,
+       mutation=replace(lambda fams: tuple(sorted(fams))[:-1], at="physical", why="one physical family fewer"))
+def _twelve(ctx, paper):
+    derived, ev, corrected, physical, ok = _twelve_derived()
+    ev = dict(ev)
+    if not ok:
+        return Outcome("wrong", derived, ev, corrected="numeric cross-checks failed")
+    # the imaginary transformation pairs each of dc, cd, nc with a real family (m -> 1 - m)
+    pairs = {"dc": "dn", "cd": "nd", "nc": "cn"}
+    same_physical = tuple(sorted(paper["physical"])) == tuple(physical)
+    same_pairs = dict(paper["equivalent"]) == pairs
+    ev["printed"] = {"physical": list(paper["physical"]), "equivalent": dict(paper["equivalent"])}
+    if same_physical and same_pairs:
+        return Outcome("holds", derived, ev)
+    return Outcome("holds-with-correction", derived, ev, corrected=corrected)
+
+
+@lru_cache(maxsize=None)
+def _twelve_derived():
+    """The twelve families and their numeric cross-checks (independent of the transcription; cached)."""
     tw = F.twelve()
     table = {}
     for name, row in tw.items():
@@ -308,16 +480,17 @@ def _twelve(ctx):
                  "2 sqrt(m/(2m-1)) decreases while the height |h(0)| = 16 sqrt(m) K/L and Delta increase; it lies "
                  "above the dn fold (and above the wrinkles for tau < 2.5 tau_F) at equal load. sd is odd.")
     ok = worst < 1e-20 and ident < 1e-25 and shift < 1e-25
-    if not ok:
-        return Outcome("wrong", derived, ev, corrected="numeric cross-checks failed")
-    return Outcome("holds-with-correction", derived, ev, corrected=corrected)
+    return derived, ev, corrected, tuple(physical), ok
 
 
 @claim("footnote:higher-modes", SEC, "higher modes kappa eps L = 2 n K(m), n > 1, are valid solutions but with higher energy",
-       kind="footnote")
-def _higher_modes(ctx):
+       kind="footnote", paper=paper_higher_modes, mutation=negate(at="assertion"))
+def _higher_modes(ctx, paper):
     b = _branch()
     quant = b.solution.quantization
+    # the printed modes: kappa eps L = 2 n K, i.e. the zeros of dn' at j K with j = n (hinged_j = 1, 2, ...)
+    quant_ok = sp.simplify(paper["kappa eps L"] / (2 * K(m)) - _n) == 0 and b.solution.hinged_j[0] == 1
+    _, rel, _ = paper["assertion"]
     near = F.mode_energies(n_max=2, tau_over_tauF=2.2, D_over_DF=4.5)
     far = F.mode_energies(n_max=3, tau_over_tauF=3.5, D_over_DF=10)
     # Numeric: mode energies from the orbit quadrature (mode n = n half-orbits on each side).
@@ -336,10 +509,15 @@ def _higher_modes(ctx):
         vals = [block[n][key] for n in sorted(k for k in block if isinstance(k, int)) if block[n] is not None]
         return all(a < b2 for a, b2 in zip(vals, vals[1:]))
 
-    ok = (ordered(near["equal_load"], "(G-G_W)/eps^3") and ordered(far["equal_load"], "(G-G_W)/eps^3")
-          and ordered(near["equal_displacement"], "(E-2Delta)L^3/D^2")
-          and ordered(far["equal_displacement"], "(E-2Delta)L^3/D^2"))
-    ev = {"hinged_quantization": quant, "near_threshold": near, "far": far,
+    def versus_mode1(block, key):
+        modes = [n for n in block if isinstance(n, int) and block[n] is not None]
+        return all(relation_holds(block[n][key], rel, block[1][key]) for n in modes if n > 1)
+
+    blocks = ((near["equal_load"], "(G-G_W)/eps^3"), (far["equal_load"], "(G-G_W)/eps^3"),
+              (near["equal_displacement"], "(E-2Delta)L^3/D^2"), (far["equal_displacement"], "(E-2Delta)L^3/D^2"))
+    ordered_all = all(ordered(bl, key) for bl, key in blocks)
+    ok = quant_ok and all(versus_mode1(bl, key) for bl, key in blocks)
+    ev = {"hinged_quantization": quant, "near_threshold": near, "far": far, "energies_increase_with_n": ordered_all,
           "orbit_quadrature_check_tau=3.5tau_F": ref,
           "note": "equal load compares G = E - P Delta (tau = eps L fixed); equal displacement compares E via "
                   "E - 2 Delta = G - eps^2 Delta (Delta L fixed); 'printed_scale' uses Eq. (energy4) as printed, whose "
@@ -349,20 +527,22 @@ def _higher_modes(ctx):
                    corrected=None if ok else "a higher mode has the lower energy (see evidence)")
 
 
-@claim("bcm", SEC, "kappa eps L = 2 K(m)")
-def _bcm(ctx):
+@claim("bcm", SEC, "kappa eps L = 2 K(m)", paper=paper_bcm, mutation=perturb())
+def _bcm(ctx, paper):
     b = _branch()
     sol = b.solution
     j0 = sol.hinged_j[0]
     derived = sp.simplify(b.kappa * b.eps * L)
-    exact = sp.simplify(derived - 2 * K(m)) == 0 and j0 == 1
+    exact = sp.simplify(derived - paper) == 0 and j0 == 1
+    rhs = lambdify(m, paper, "mpmath")
     # Numeric: the half period of the orbit of maximum 4 kappa equals K/kappa (eps L/2 = K/kappa).
     worst = 0.0
     with mpmath.workdps(30):
         for mv in _SAMPLES_M:
             mv = mpmath.mpf(mv)
             T, _, _ = _orbit(_hmax(mv))
-            want = mpmath.ellipk(mv) * 2 * mpmath.sqrt(2 - mv)
+            # eps L/2 = (kappa eps L)/(2 kappa), kappa = 1/(2 sqrt(2 - m)) from the orbit's maximum 4 kappa
+            want = rhs(mv) / 2 * 2 * mpmath.sqrt(2 - mv)
             worst = max(worst, float(abs(T / want - 1)))
     ok = exact and worst < 1e-25
     return Outcome("holds" if ok else "wrong", f"kappa eps L = {derived} (zeros of dn' at j K: {sol.quantization})",
@@ -372,27 +552,29 @@ def _bcm(ctx):
                    corrected=None if ok else f"kappa eps L = {derived}")
 
 
-@claim("localized-profile-multiscale", SEC, "h(s) = 4 kappa eps dn(kappa eps s, m) cos(s)", paper=_paper_h_ms)
-def _profile_ms(ctx):
+@claim("localized-profile-multiscale", SEC, "h(s) = 4 kappa eps dn(kappa eps s, m) cos(s)", paper=_paper_h_ms,
+       mutation=perturb())
+def _profile_ms(ctx, paper):
     b = _branch()
-    c = _cmp(b.h_multiscale, _paper_h_ms())
+    c = _cmp(b.h_multiscale, paper)
     ok = c["exact"] and c["max_rel_diff"] < 1e-25
     return Outcome("holds" if ok else "wrong", sp.sstr(b.h_multiscale), {"compare": c},
                    corrected=None if ok else f"h = {b.h_multiscale}")
 
 
-@claim("localized-profile", SEC, "h(s) = (8K/L) dn(2K s/L, m) cos(s), L/lambda = N/2", paper=_paper_h)
-def _profile_h(ctx):
+@claim("localized-profile", SEC, "h(s) = (8K/L) dn(2K s/L, m) cos(s), L/lambda = N/2", paper=_paper_h,
+       mutation=perturb())
+def _profile_h(ctx, paper):
     b = _branch()
-    c = _cmp(b.h, _paper_h())
+    c = _cmp(b.h, paper)
     # Numeric: the printed profile satisfies the hinged conditions h = h'' = 0 at s = +-L/2 (L = 21 pi).
+    hf = lambdify((s, m, L), paper, "mpmath")
     with mpmath.workdps(30):
         Lv = _L_FIG * mpmath.pi
         worst = 0.0
         for mv in _SAMPLES_M:
             mv = mpmath.mpf(mv)
-            Kv = mpmath.ellipk(mv)
-            hh = lambda x: 8 * Kv / Lv * mpmath.ellipfun("dn", 2 * Kv * x / Lv, m=mv) * mpmath.cos(x)  # noqa: E731
+            hh = lambda x, mv=mv: hf(x, mv, Lv)  # noqa: E731
             for end in (Lv / 2, -Lv / 2):
                 worst = max(worst, float(abs(hh(end))), float(abs(mpmath.diff(hh, end, 2))))
     ok = c["exact"] and c["max_rel_diff"] < 1e-25 and worst < 1e-20
@@ -402,10 +584,12 @@ def _profile_h(ctx):
                    corrected=None if ok else f"h = {b.h}")
 
 
-@claim("localization-length", SEC, "xi = |H_1(0)/(H_1)''(0)|^(1/2) = L/(2 sqrt(m) K(m)) (dots = d/ds)", paper=_paper_xi)
-def _xi(ctx):
+@claim("localization-length", SEC, "xi = |H_1(0)/(H_1)''(0)|^(1/2) = L/(2 sqrt(m) K(m)) (dots = d/ds)", paper=_paper_xi,
+       mutation=perturb())
+def _xi(ctx, paper):
     b = _branch()
-    c = _cmp(b.xi, _paper_xi())
+    c = _cmp(b.xi, paper)
+    xi_printed = lambdify((m, L), paper, "mpmath")
     slow = b.xi_slow
     with mpmath.workdps(30):
         # orbit: H''(0)/H(0) = beta - gamma H_max^2 (Eq. amplitude); in s, divide by eps^2.
@@ -414,7 +598,7 @@ def _xi(ctx):
             mv = mpmath.mpf(mv)
             st = _state(mv, mpmath.mpf(1))
             xi_ref = 1 / (st["eps"] * mpmath.sqrt(_GAMMA * _hmax(mv) ** 2 - _BETA))
-            worst = max(worst, float(abs(xi_ref / (1 / (2 * mpmath.sqrt(mv) * mpmath.ellipk(mv))) - 1)))
+            worst = max(worst, float(abs(xi_ref / xi_printed(mv, 1) - 1)))
     ok = c["exact"] and worst < 1e-25
     ev = {"compare": c, "xi_with_d/dS_(units_of_S)": str(slow), "xi_with_d/ds": str(b.xi),
           "max_rel_diff_orbit_curvature_vs_printed": worst,
@@ -423,8 +607,9 @@ def _xi(ctx):
     return Outcome("holds" if ok else "wrong", f"xi = {b.xi}", ev, corrected=None if ok else f"xi = {b.xi}")
 
 
-@claim("text:xi-L-m", SEC, "the crossover xi = L occurs at m ~ 0.096", kind="text")
-def _xi_L(ctx):
+@claim("text:xi-L-m", SEC, "the crossover xi = L occurs at m ~ 0.096", kind="text", paper=lambda: printed("0.096"),
+       mutation=scale(0.02))
+def _xi_L(ctx, paper):
     got = F.xi_equals_L(30)
     # Independent: solve on the orbit, 1/(2 T sqrt(gamma H^2 - beta)) = 1 with H = H_max(m).
     with mpmath.workdps(30):
@@ -434,17 +619,18 @@ def _xi_L(ctx):
 
         ref = mpmath.findroot(fun, mpmath.mpf("0.1"))
         diff = float(abs(ref - got["m"]))
-    ok = diff < 1e-25 and abs(float(got["m"]) - 0.096) < 0.0005
+    ok = diff < 1e-25 and agrees_with_printed(got["m"], paper)
     return Outcome("holds" if ok else "wrong", f"m = {mpmath.nstr(got['m'], 20)}",
                    {"m_fold": mpmath.nstr(got["m"], 25), "m_orbit_route": mpmath.nstr(ref, 25), "abs_diff": diff},
                    corrected=None if ok else f"m = {mpmath.nstr(got['m'], 6)}")
 
 
 # =========================================================================== Sec. IV B
-@claim("pressure-fold", SEC_P, "P(m) = 2 - (16/L^2)(2 - m) K(m)^2", paper=_paper_P)
-def _pressure_fold(ctx):
+@claim("pressure-fold", SEC_P, "P(m) = 2 - (16/L^2)(2 - m) K(m)^2", paper=_paper_P, mutation=perturb())
+def _pressure_fold(ctx, paper):
     b = _branch()
-    c = _cmp(b.P, _paper_P())
+    c = _cmp(b.P, paper)
+    Pp = lambdify((m, L), paper, "mpmath")
     worst = 0.0
     with mpmath.workdps(30):
         for N in (_L_FIG, 61):
@@ -452,7 +638,7 @@ def _pressure_fold(ctx):
             for mv in _SAMPLES_M:
                 mv = mpmath.mpf(mv)
                 ref = _state(mv, Lv)["P"]
-                got = 2 - 16 * (2 - mv) * mpmath.ellipk(mv) ** 2 / Lv**2
+                got = Pp(mv, Lv)
                 worst = max(worst, float(abs(got - ref)))
     ok = c["exact"] and worst < 1e-25
     ev = {"compare": c, "max_abs_diff_vs_orbit_quadrature": worst, "route": "eps = 2K/(kappa L), P = 2 - eps^2"}
@@ -462,19 +648,30 @@ def _pressure_fold(ctx):
     return Outcome("holds" if ok else "wrong", sp.sstr(b.P), ev, corrected=None if ok else f"P = {b.P}")
 
 
-@claim("delta-first-order", SEC_P, "Delta ~ (1/2) int h'^2 ds (leading order in eps)")
-def _delta_first(ctx):
+@claim("delta-first-order", SEC_P, "Delta ~ (1/2) int h'^2 ds (leading order in eps)", paper=paper_delta_first_order,
+       mutation=perturb())
+def _delta_first(ctx, paper):
     dd = F.delta_density(4)
-    # Numeric: relative difference of the exact Delta and int h'^2/2 of the profile, divided by eps^2.
+    # the transcribed integrand must be the leading term of the exact one, 1 - sqrt(1 - h'^2), in h'
+    exact_series = sp.series(1 - sp.sqrt(1 - _hp**2), _hp, 0, 4).removeO()
+    lead_ok = sp.expand(exact_series.coeff(_hp, 2) * _hp**2 - paper) == 0
+    # Numeric: relative difference of the exact Delta and the transcribed int c h'^2 of the profile, over eps^2
+    # (int h'^2/2 is one cached quadrature; a transcription that is not c h'^2 has already failed above).
+    coef = sp.simplify(paper / _hp**2)
     rows = {}
     # 20 digits suffice: the check is the eps^2 scaling of a 1e-2 difference
     with mpmath.workdps(20):
         for N in (_L_FIG, 2 * _L_FIG + 1):
             full, half, e = _profile_delta("0.3", N)
+            if coef.free_symbols:
+                rows[N] = {"eps": float(e), "note": "transcription is not c h'^2"}
+                continue
+            half = 2 * mpmath.mpf(str(sp.N(coef, 25))) * half
             rows[N] = {"eps": float(e), "(Delta - int h'^2/2)/Delta": float((full - half) / full),
                        "ratio/eps^2": float((full - half) / full / e**2)}
-    r1, r2 = rows[_L_FIG]["ratio/eps^2"], rows[2 * _L_FIG + 1]["ratio/eps^2"]
-    ok = dd[2] == F._jet_symbols()[0] ** 2 / 4 and 3 not in dd and abs(r1 / r2 - 1) < 0.05
+    falls = all("ratio/eps^2" in r for r in rows.values()) and \
+        abs(rows[_L_FIG]["ratio/eps^2"] / rows[2 * _L_FIG + 1]["ratio/eps^2"] - 1) < 0.05
+    ok = lead_ok and dd[2] == F._jet_symbols()[0] ** 2 / 4 and 3 not in dd and falls
     ev = {"averaged_density_by_order": {str(k2): str(v) for k2, v in dd.items()}, "quadrature_m=0.3": rows,
           "note": "1 - sqrt(1 - h'^2) = h'^2/2 + h'^4/8 + ...; after the fast average eps^2 H^2/4 leads, the eps^3 "
                   "cross term vanishes, and eps^4 (H'^2/4 + 3 H^4/64) is the first correction (relative O(eps^2))"}
@@ -482,10 +679,11 @@ def _delta_first(ctx):
                    corrected=None if ok else "the leading term differs")
 
 
-@claim("Deltam", SEC_P, "Delta = 8 kappa eps calE(kappa eps L/2, m)", paper=_paper_Deltam)
-def _deltam(ctx):
+@claim("Deltam", SEC_P, "Delta = 8 kappa eps calE(kappa eps L/2, m)", paper=_paper_Deltam, mutation=perturb())
+def _deltam(ctx, paper):
     b = _branch()
-    c = _cmp(b.Delta_eps, _paper_Deltam())
+    c = _cmp(b.Delta_eps, paper)
+    Dp = lambdify((kappa, eps, L, m), paper, "mpmath")
     # Numeric (30 digits): the fast-averaged integral int (eps^2/4) H_1(eps s)^2 ds at arbitrary eps (no Eq. bcm),
     # and the relative error of the printed formula against int h'^2/2 of the profile, which is O(eps^2).
     worst = 0.0
@@ -495,7 +693,7 @@ def _deltam(ctx):
             kap = 1 / (2 * mpmath.sqrt(2 - mv))
             ref = mpmath.quad(lambda x: e**2 / 4 * (4 * kap * mpmath.ellipfun("dn", kap * e * x, m=mv)) ** 2,
                               mpmath.linspace(-Lv / 2, Lv / 2, 9))
-            got = 8 * kap * e * mpmath_epsilon(kap * e * Lv / 2, mv)
+            got = Dp(kap, e, Lv, mv)
             worst = max(worst, float(abs(got / ref - 1)))
     with mpmath.workdps(20):
         full, half, e = _profile_delta("0.3", _L_FIG)
@@ -511,11 +709,13 @@ def _deltam(ctx):
                    corrected=None if ok else f"Delta = {b.Delta_eps}")
 
 
-@claim("Deltafold", SEC_P, "Delta(m) = 8 kappa eps calE(K(m), m) = (16/L) K(m) E(m)", paper=_paper_Deltafold)
-def _deltafold(ctx):
+@claim("Deltafold", SEC_P, "Delta(m) = 8 kappa eps calE(K(m), m) = (16/L) K(m) E(m)", paper=_paper_Deltafold,
+       mutation=perturb())
+def _deltafold(ctx, paper):
     b = _branch()
-    c = _cmp(b.Delta, _paper_Deltafold())
-    mid = sp.simplify((8 * kappa * eps * jacobi_epsilon(K(m), m)).subs(kappa, b.kappa).subs(eps, b.eps) - _paper_Deltafold())
+    c = _cmp(b.Delta, paper)
+    mid = sp.simplify((8 * kappa * eps * jacobi_epsilon(K(m), m)).subs(kappa, b.kappa).subs(eps, b.eps) - paper)
+    Dp = lambdify((m, L), paper, "mpmath")
     worst = 0.0
     with mpmath.workdps(30):
         for N in (_L_FIG, 61):
@@ -523,7 +723,7 @@ def _deltafold(ctx):
             for mv in _SAMPLES_M:
                 mv = mpmath.mpf(mv)
                 ref = _state(mv, Lv)["Delta"]
-                worst = max(worst, float(abs(_weak_closed(mv, Lv)[0] / ref - 1)))
+                worst = max(worst, float(abs(Dp(mv, Lv) / ref - 1)))
     ok = c["exact"] and mid == 0 and worst < 1e-25
     return Outcome("holds" if ok else "wrong", sp.sstr(b.Delta),
                    {"compare": c, "middle_form_minus_printed": str(mid), "max_rel_diff_vs_orbit_quadrature": worst},
@@ -531,10 +731,12 @@ def _deltafold(ctx):
 
 
 # --------------------------------------------------------------------------- weak limit
-@claim("critical-disp", SEC_0, "Delta_F = Delta(0) = 4 pi^2/L = lambda^2/L; Delta(m) increasing")
-def _critical(ctx):
+@claim("critical-disp", SEC_0, "Delta_F = Delta(0) = 4 pi^2/L = lambda^2/L; Delta(m) increasing",
+       paper=paper_critical_disp, mutation=perturb(at="Delta_F"))
+def _critical(ctx, paper):
     b = _branch()
-    exact = sp.simplify(b.Delta_F - 4 * sp.pi**2 / L) == 0 and sp.simplify(b.Delta_F - lam**2 / L) == 0
+    exact = sp.simplify(b.Delta_F - paper["Delta_F"]) == 0 and sp.simplify(b.Delta_F - paper["Delta_F_lambda"]) == 0
+    _, rel, zero = paper["monotone"]
     w = F.weak_series(8)["Delta"]
     pos = all(c2 > 0 for c2 in sp.Poly(w, m).coeffs())
     with mpmath.workdps(30):
@@ -544,9 +746,9 @@ def _critical(ctx):
         period = 2 * mpmath.pi / mpmath.sqrt(2 * _BETA)  # linearised about sqrt(2): H'' = -2 beta dH
         e = period / 2 / Lv * 2  # eps L/2 = half period
         ref = e**2 * Lv / 2
-        got = 4 * mpmath.pi**2 / Lv
+        got = lambdify(L, paper["Delta_F"], "mpmath")(Lv)
         diff = float(abs(got / ref - 1))
-        mono = all(_weak_closed(mpmath.mpf(a_), Lv)[0] < _weak_closed(mpmath.mpf(b_), Lv)[0]
+        mono = all(relation_holds(_weak_closed(mpmath.mpf(b_), Lv)[0] - _weak_closed(mpmath.mpf(a_), Lv)[0], rel, zero)
                    for a_, b_ in (("0", "0.1"), ("0.1", "0.5"), ("0.5", "0.9"), ("0.9", "0.999")))
     ok = exact and pos and diff < 1e-25 and mono
     return Outcome("holds" if ok else "wrong", f"Delta_F = {b.Delta_F}",
@@ -565,13 +767,22 @@ def _series_errors(fun, lead, order, ms=("1e-2", "1e-3", "1e-4")):
     return out
 
 
-@claim("expansion-delta-loc", SEC_0, "Delta(m) = Delta_F + pi^2 m^2/(8L) + O(m^3)")
-def _exp_delta(ctx):
+def _truncation_matches(w, printed_poly, rem):
+    """Every power of m below ``rem`` agrees, and the series has a term at ``rem`` (the claimed remainder)."""
+    return all(sp.simplify(w.coeff(m, j) - printed_poly.coeff(m, j)) == 0 for j in range(rem)) and w.coeff(m, rem) != 0
+
+
+@claim("expansion-delta-loc", SEC_0, "Delta(m) = Delta_F + pi^2 m^2/(8L) + O(m^3)", paper=paper_expansion_delta,
+       mutation=perturb(at=0))
+def _exp_delta(ctx, paper):
     w = F.weak_series(8)["Delta"]
-    ok = w.coeff(m, 0) == 4 and w.coeff(m, 1) == 0 and w.coeff(m, 2) == sp.Rational(1, 8)
+    expr, rem = paper
+    tw = sp.expand(expr * L / sp.pi**2)  # in the units of the series: L Delta/pi^2
+    ok = _truncation_matches(w, tw, rem)
     Lv = mpmath.mpf(_L_FIG) * mpmath.pi
-    errs = _series_errors(lambda x: _weak_closed(x, Lv)[0] * Lv / mpmath.pi**2, lambda x: 4 + x**2 / 8, 3)
-    nxt = float(w.coeff(m, 3))
+    lead = lambdify((m, L), tw, "mpmath")
+    errs = _series_errors(lambda x: _weak_closed(x, Lv)[0] * Lv / mpmath.pi**2, lambda x: lead(x, Lv), rem)
+    nxt = float(w.coeff(m, rem))
     fall = all(abs(v / nxt - 1) < 0.02 for k2, v in errs.items() if k2 != "1e-2")
     ok = ok and fall
     return Outcome("holds" if ok else "wrong", f"Delta = (pi^2/L)({w} + O(m^9))",
@@ -580,13 +791,17 @@ def _exp_delta(ctx):
                    corrected=None if ok else f"Delta = (pi^2/L)({w})")
 
 
-@claim("expansion-p-loc", SEC_0, "P(m) = 2 - 8 pi^2/L^2 - 3 pi^2 m^2/(4 L^2) + O(m^3)")
-def _exp_p(ctx):
+@claim("expansion-p-loc", SEC_0, "P(m) = 2 - 8 pi^2/L^2 - 3 pi^2 m^2/(4 L^2) + O(m^3)", paper=paper_expansion_p,
+       mutation=perturb(at=0))
+def _exp_p(ctx, paper):
     w = F.weak_series(8)["P"]
-    ok = w.coeff(m, 0) == 8 and w.coeff(m, 1) == 0 and w.coeff(m, 2) == sp.Rational(3, 4)
+    expr, rem = paper
+    tw = sp.expand((2 - expr) * L**2 / sp.pi**2)  # in the units of the series: (2 - P) L^2/pi^2
+    ok = _truncation_matches(w, tw, rem)
     Lv = mpmath.mpf(_L_FIG) * mpmath.pi
-    errs = _series_errors(lambda x: (2 - _weak_closed(x, Lv)[1]) * Lv**2 / mpmath.pi**2, lambda x: 8 + 3 * x**2 / 4, 3)
-    nxt = float(w.coeff(m, 3))
+    lead = lambdify((m, L), tw, "mpmath")
+    errs = _series_errors(lambda x: (2 - _weak_closed(x, Lv)[1]) * Lv**2 / mpmath.pi**2, lambda x: lead(x, Lv), rem)
+    nxt = float(w.coeff(m, rem))
     fall = all(abs(v / nxt - 1) < 0.02 for k2, v in errs.items() if k2 != "1e-2")
     ok = ok and fall
     return Outcome("holds" if ok else "wrong", f"2 - P = (pi^2/L^2)({w} + O(m^9))",
@@ -594,14 +809,22 @@ def _exp_p(ctx):
                    corrected=None if ok else f"2 - P = (pi^2/L^2)({w})")
 
 
-@claim("text:P-Delta-weak", SEC_0, "eliminating m: P ~ 2 - 2 Delta_F/L - 6 (Delta - Delta_F)/L", kind="text")
-def _p_delta_weak(ctx):
+@claim("text:P-Delta-weak", SEC_0, "eliminating m: P ~ 2 - 2 Delta_F/L - 6 (Delta - Delta_F)/L", kind="text",
+       paper=paper_p_delta_weak, mutation=perturb())
+def _p_delta_weak(ctx, paper):
     el = F.weak_elimination(6)
     p = el["p_of_t"]
     t = F.t
-    lead_ok = p.coeff(t, 0) == 8 and p.coeff(t, 1) == 6
     b = _branch()
-    pf_ok = sp.simplify(b.P_F - (2 - 2 * b.Delta_F / L)) == 0
+    # the transcription in the series' variables: p = (2 - P) L^2/pi^2, t = L (Delta - Delta_F)/pi^2 = L^2 x/pi^2
+    tp = sp.expand((2 - sp.sympify(paper).subs({_DF: b.Delta_F, _x: sp.pi**2 * t / L**2})) * L**2 / sp.pi**2)
+    c0, c1 = tp.coeff(t, 0), tp.coeff(t, 1)
+    lead_ok = sp.simplify(p.coeff(t, 0) - c0) == 0 and sp.simplify(p.coeff(t, 1) - c1) == 0 and \
+        sp.simplify(tp - c0 - c1 * t) == 0
+    pf_ok = sp.simplify(b.P_F - sp.sympify(paper).subs({_DF: b.Delta_F, _x: 0})) == 0
+    if not (lead_ok and pf_ok):
+        return Outcome("wrong", f"(2 - P) L^2/pi^2 = {p} + ..., t = L (Delta - Delta_F)/pi^2",
+                       {"p(t)": str(p), "printed_in_t": str(tp)}, corrected=f"p(t) = {p}")
     # Numeric: parametric (Delta(m), P(m)) with mpmath at small m against the eliminated series.
     rows = {}
     with mpmath.workdps(40):
@@ -610,7 +833,8 @@ def _p_delta_weak(ctx):
             D, P = _weak_closed(mpmath.mpf(mv), Lv)
             tv = Lv * (D - 4 * mpmath.pi**2 / Lv) / mpmath.pi**2
             pv = (2 - P) * Lv**2 / mpmath.pi**2
-            rows[mv] = {"t": float(tv), "(p - 8 - 6t)/t^2": float((pv - 8 - 6 * tv) / tv**2),
+            c0m, c1m = (mpmath.mpf(str(sp.N(c, 40))) for c in (c0, c1))
+            rows[mv] = {"t": float(tv), "(p - 8 - 6t)/t^2": float((pv - c0m - c1m * tv) / tv**2),
                         "(p - series through t^3)/t^4": float((pv - sum(mpmath.mpf(str(sp.N(p.coeff(t, j), 40))) * tv**j
                                                                        for j in range(4))) / tv**4)}
     c2 = float(p.coeff(t, 2))
@@ -623,19 +847,21 @@ def _p_delta_weak(ctx):
                    corrected=None if ok else f"p(t) = {p}")
 
 
-@claim("text:profile-m0", SEC_0, "h(s) = (4 pi/L) cos(s) at m = 0 (= sqrt(2) eps cos(s))", kind="text")
-def _profile_m0(ctx):
+@claim("text:profile-m0", SEC_0, "h(s) = (4 pi/L) cos(s) at m = 0 (= sqrt(2) eps cos(s))", kind="text",
+       paper=paper_profile_m0, mutation=perturb(at="h"))
+def _profile_m0(ctx, paper):
     b = _branch()
     h0 = sp.simplify(b.h.subs(m, 0))
-    alt = sp.simplify(sp.sqrt(2) * b.eps.subs(m, 0) * sp.cos(s))
-    ok = sp.simplify(h0 - 4 * sp.pi / L * sp.cos(s)) == 0 and sp.simplify(alt - h0) == 0
+    alt = sp.simplify(paper["h_eps"].subs(eps, b.eps.subs(m, 0)))
+    ok = sp.simplify(h0 - paper["h"]) == 0 and sp.simplify(alt - h0) == 0
+    A_printed = lambdify(L, paper["h"].subs(s, 0), "mpmath")
     with mpmath.workdps(30):
         Lv = _L_FIG * mpmath.pi
         # Periodic branch at Delta_F: its amplitude pi k/K(k) with 2 L (1 - E/K) = 4 pi^2/L (wrinkles continue into m = 0)
         kk = mpmath.findroot(lambda x: 2 * Lv * (1 - mpmath.ellipe(x**2) / mpmath.ellipk(x**2)) - 4 * mpmath.pi**2 / Lv,
                              mpmath.mpf("0.05"))
         A_per = mpmath.pi * kk / mpmath.ellipk(kk**2)
-        rel = float(A_per / (4 * mpmath.pi / Lv) - 1)
+        rel = float(A_per / A_printed(Lv) - 1)
     return Outcome("holds" if ok else "wrong", f"h = {h0}",
                    {"sqrt(2) eps(0) cos s": str(alt), "periodic_amplitude_at_Delta_F_rel_diff_L=21pi": rel,
                     "note": "the exact periodic branch at Delta_F has amplitude 4 pi/L (1 + O(L^-2))"},
@@ -643,13 +869,14 @@ def _profile_m0(ctx):
 
 
 @claim("A0-A1-m", SEC_0, "A0 = 4 pi/L + pi m/L + O(m^2), A1 = 4 pi/L + cos(2 pi^2/L) pi m/L + O(m^2)",
-       kind="equation-commented")
-def _a0a1_m(ctx):
+       kind="equation-commented", paper=paper_a0a1_m, mutation=perturb(at="A1"))
+def _a0a1_m(ctx, paper):
     wa = F.weak_amplitudes(2)
     A0, A1 = wa["A0"], wa["A1"]
-    ok0 = sp.simplify(A0.coeff(m, 0) - 4 * sp.pi / L) == 0 and sp.simplify(A0.coeff(m, 1) - sp.pi / L) == 0
-    ok1 = sp.simplify(A1.coeff(m, 0) - 4 * sp.pi / L) == 0 and \
-        sp.simplify(A1.coeff(m, 1) - sp.cos(2 * sp.pi**2 / L) * sp.pi / L) == 0
+    p0, p1 = sp.expand(paper["A0"]), sp.expand(paper["A1"])
+    ok0 = all(sp.simplify(A0.coeff(m, j) - p0.coeff(m, j)) == 0 for j in (0, 1)) and sp.simplify(p0.coeff(m, 2)) == 0
+    ok1 = all(sp.simplify(A1.coeff(m, j) - p1.coeff(m, j)) == 0 for j in (0, 1)) and sp.simplify(p1.coeff(m, 2)) == 0
+    lin_of = lambdify((m, L), paper["A1"], "mpmath")
     # Numeric: the true extremum next to the centre (root of h' near pi) against |h(pi)| and the series.
     rows = {}
     with mpmath.workdps(30):
@@ -658,7 +885,7 @@ def _a0a1_m(ctx):
             h, hp, e, _ = _profile(mv, Lv)
             s1 = mpmath.findroot(hp, mpmath.pi)
             A1_true = abs(h(s1))
-            lin = 4 * mpmath.pi / Lv + mpmath.cos(2 * mpmath.pi**2 / Lv) * mpmath.pi * mpmath.mpf(mv) / Lv
+            lin = lin_of(mpmath.mpf(mv), Lv)
             rows[mv] = {"shift_of_extremum": float(s1 - mpmath.pi), "(A1_true - |h(pi)|)/m^2": float((A1_true - abs(h(mpmath.pi))) / mpmath.mpf(mv) ** 2),
                         "(|h(pi)| - linear)/m^2": float((abs(h(mpmath.pi)) - lin) / mpmath.mpf(mv) ** 2)}
     ok = ok0 and ok1
@@ -669,15 +896,16 @@ def _a0a1_m(ctx):
                    corrected=None if ok else f"A0 = {A0}, A1 = {A1}")
 
 
-@claim("A0-A1-delta", SEC_0, "A0 ~ 4 pi/L + 2 sqrt2 ((Delta - Delta_F)/L)^(1/2); A1 the same with cos(2 pi^2/L)")
-def _a0a1_delta(ctx):
+@claim("A0-A1-delta", SEC_0, "A0 ~ 4 pi/L + 2 sqrt2 ((Delta - Delta_F)/L)^(1/2); A1 the same with cos(2 pi^2/L)",
+       paper=paper_a0a1_delta, mutation=perturb(at="A0"))
+def _a0a1_delta(ctx, paper):
     wa = F.weak_amplitudes(2)
     # r = sqrt(t) = (L/pi) sqrt(x), x = (Delta - Delta_F)/L
     A0x = sp.expand(wa["A0_r"].subs(r, L / sp.pi * sp.sqrt(_x)))
     A1x = sp.expand(wa["A1_r"].subs(r, L / sp.pi * sp.sqrt(_x)))
-    p0 = 4 * sp.pi / L + 2 * sp.sqrt(2) * sp.sqrt(_x)
-    p1 = 4 * sp.pi / L + 2 * sp.sqrt(2) * sp.cos(2 * sp.pi**2 / L) * sp.sqrt(_x)
+    p0, p1 = paper["A0"], paper["A1"]
     ok = sp.simplify(A0x - p0) == 0 and sp.simplify(A1x - p1) == 0
+    A0_printed = lambdify((_x, L), p0, "mpmath")
     with mpmath.workdps(30):
         Lv = _L_FIG * mpmath.pi
         rows = {}
@@ -686,18 +914,22 @@ def _a0a1_delta(ctx):
             D, _ = _weak_closed(x, Lv)
             xx = (D - 4 * mpmath.pi**2 / Lv) / Lv
             A0 = 8 * mpmath.ellipk(x) / Lv
-            rows[mv] = {"(A0 - printed)/m^2": float((A0 - 4 * mpmath.pi / Lv - 2 * mpmath.sqrt(2) * mpmath.sqrt(xx)) / x**2)}
+            rows[mv] = {"(A0 - printed)/m^2": float((A0 - A0_printed(xx, Lv)) / x**2)}
     return Outcome("holds-at-leading-order" if ok else "wrong", f"A0 = {A0x} + O(m^2); A1 = {A1x} + O(m^2)",
                    {"numeric_L=21pi": rows, "note": "the first omitted terms are O(m^2) = O(L (Delta - Delta_F))"},
                    corrected=None if ok else f"A0 = {A0x}, A1 = {A1x}")
 
 
 # --------------------------------------------------------------------------- strong limit
-@claim("text:strong-limit", SEC_P, "m -> 1: Delta ~ (16/L) K(m), P ~ 2 - (16/L^2) K(m)^2", kind="text")
-def _strong(ctx):
+@claim("text:strong-limit", SEC_P, "m -> 1: Delta ~ (16/L) K(m), P ~ 2 - (16/L^2) K(m)^2", kind="text",
+       paper=paper_strong, mutation=perturb(at="Delta"))
+def _strong(ctx, paper):
     st = F.strong_series(3)
-    rD, rP = st["Delta_over_16K/L"], st["(2-P)_over_16K^2/L^2"]
-    ok = sp.simplify(rD - E(m)) == 0 and sp.simplify(rP - (2 - m)) == 0 and rD.subs(m, 1) == 1 and rP.subs(m, 1) == 1
+    b = _branch()
+    # derived over transcribed: must tend to 1 as m -> 1 (K(m) itself diverges there)
+    rD = sp.simplify(b.Delta / paper["Delta"])
+    rP = sp.simplify((2 - b.P) / paper["2-P"])
+    ok = rD.subs(m, 1) == 1 and rP.subs(m, 1) == 1
     rows = {}
     with mpmath.workdps(40):
         from asymptotics.jacobi import mpmath_ellipe
@@ -717,15 +949,19 @@ def _strong(ctx):
                    corrected=None if ok else "limits differ")
 
 
-@claim("p-infinite", SEC_P, "P = 2 - Delta^2/16 = 2 - (pi^2/4)(Delta/lambda)^2, the exact infinite-sheet relation")
-def _p_inf(ctx):
+@claim("p-infinite", SEC_P, "P = 2 - Delta^2/16 = 2 - (pi^2/4)(Delta/lambda)^2, the exact infinite-sheet relation",
+       paper=paper_p_infinite, mutation=perturb(at="P"))
+def _p_inf(ctx, paper):
     st = F.strong_series(3)
-    ratio = st["(2-P)_over_Delta^2/16"]
+    b = _branch()
+    # (2 - P)/(2 - P_printed(Delta)) on the fold branch: K(m) cancels only if the printed law is right
+    ratio = sp.simplify((2 - b.P) / (2 - paper["P"]).subs(_D, b.Delta))
     exact_at_1 = sp.simplify(ratio.subs(m, 1)) == 1
-    forms = sp.simplify(sp.Symbol("D") ** 2 / 16 - sp.pi**2 / 4 * (sp.Symbol("D") / lam) ** 2) == 0
+    forms = sp.simplify(paper["P"] - paper["P_lambda"]) == 0
+    P_printed = lambdify(_D, paper["P"], "mpmath")
     with mpmath.workdps(30):
         br = _breather("0.3")
-        inf_rel = float(abs((2 - br["Ptilde"]) / (br["Delta"] ** 2 / 16) - 1))
+        inf_rel = float(abs((2 - br["Ptilde"]) / (2 - P_printed(br["Delta"])) - 1))
     ok = exact_at_1 and forms and inf_rel < 1e-20 and br["residual"] < 1e-20
     return Outcome("holds-at-leading-order" if ok else "wrong", "2 - P = (Delta^2/16) (2 - m)/E(m)^2 exactly",
                    {"ratio_series_m1": str(st["(2-P)_over_Delta^2/16_series"]), "two_printed_forms_equal(lambda=2pi)": forms,
@@ -737,8 +973,9 @@ def _p_inf(ctx):
                    corrected=None if ok else "elimination differs")
 
 
-@claim("text:profile-infinite", SEC_P, "m -> 1: h(s) = (Delta/2) cos(s)/cosh(s/xi), xi = 8/Delta", kind="text")
-def _profile_inf(ctx):
+@claim("text:profile-infinite", SEC_P, "m -> 1: h(s) = (Delta/2) cos(s)/cosh(s/xi), xi = 8/Delta", kind="text",
+       paper=paper_profile_infinite, mutation=perturb(at="xi"))
+def _profile_inf(ctx, paper):
     b = _branch()
     Kx0 = sp.Symbol("K_m", positive=True)  # K(m) diverges at m = 1: keep it as a symbol
     h1 = sp.simplify(b.h.subs(K(m), Kx0).subs(m, 1))
@@ -746,9 +983,11 @@ def _profile_inf(ctx):
     D = sp.Symbol("Delta", positive=True)
     Kx = sp.Symbol("K", positive=True)
     h_form = (8 * Kx / L) * sp.sech(2 * Kx * s / L) * sp.cos(s)
-    h_printed = (D / 2) * sp.cos(s) / sp.cosh(s * D / 8)
+    h_printed = paper["h"].subs(paper["_xi"], paper["xi"]).subs(_D, D)
     same = sp.simplify(h_form.subs(Kx, D * L / 16) - h_printed) == 0
-    xi_ok = sp.simplify(F.strong_series(2)["xi_times_Delta/8"].subs(m, 1)) == 1
+    # xi of Eq. (localization-length) over the printed xi(Delta) on the fold branch, at m = 1
+    xi_ok = sp.simplify(sp.simplify(b.xi / paper["xi"].subs(_D, b.Delta)).subs(m, 1)) == 1
+    hp_of = lambdify((s, D), h_printed, "mpmath")
     with mpmath.workdps(30):
         # infinite sheet: h of the breather (Eq. elastica-hydro) against (Delta/2) cos(s)/cosh(Delta s/8), at
         # fixed s (the carrier phase k s - s = O(q^2 s) and the envelope differ at relative O(q^2))
@@ -758,7 +997,7 @@ def _profile_inf(ctx):
             Dv = br["Delta"]
             worst = 0
             for x0 in (2 * mpmath.pi, mpmath.mpf(7)):
-                hp = Dv / 2 * mpmath.cos(x0) / mpmath.cosh(Dv * x0 / 8)
+                hp = hp_of(x0, Dv)
                 worst = max(worst, abs(abs(br["h"](x0)) - abs(hp)) / (Dv / 2))
             out[qv] = float(worst)
     # the breather differs from the multiple-scale fold at relative O(Delta^2): the gap falls 4x when q halves
@@ -772,15 +1011,17 @@ def _profile_inf(ctx):
                    corrected=None if ok else "profile differs")
 
 
-@claim("A_0m1", SEC_P, "A0 = Delta/2 (m -> 1), identical to the exact infinite-sheet result")
-def _a0m1(ctx):
-    st = F.strong_series(2)
-    ratio = st["A0_over_Delta/2"]
-    ok1 = sp.simplify(ratio - 1 / E(m)) == 0 and ratio.subs(m, 1) == 1
+@claim("A_0m1", SEC_P, "A0 = Delta/2 (m -> 1), identical to the exact infinite-sheet result", paper=paper_a0m1,
+       mutation=perturb())
+def _a0m1(ctx, paper):
+    b = _branch()
+    ratio = sp.simplify(b.A0 / paper.subs(_D, b.Delta))
+    ok1 = sp.simplify(ratio.subs(m, 1)) == 1
+    A0_printed = lambdify(_D, paper, "mpmath")
     with mpmath.workdps(30):
         br = _breather("0.3")
-        rel = float(abs(br["A0"] / (br["Delta"] / 2) - 1))
-        rel_el = float(abs(abs(br["h"](0)) / (br["Delta"] / 2) - 1))
+        rel = float(abs(br["A0"] / A0_printed(br["Delta"]) - 1))
+        rel_el = float(abs(abs(br["h"](0)) / A0_printed(br["Delta"]) - 1))
     ok = ok1 and rel < 1e-20 and rel_el < 1e-20
     return Outcome("holds-at-leading-order" if ok else "wrong", "A0 = Delta/(2 E(m)) on the fold branch; -> Delta/2 at m = 1",
                    {"infinite_sheet_|h(0)|/(Delta/2)-1": rel, "same_with_h_from_Eq_elastica-hydro": rel_el,
@@ -789,12 +1030,18 @@ def _a0m1(ctx):
 
 
 # =========================================================================== Sec. V B
-@claim("P-small-wrinkles", SEC_M, "below Delta_F: P = 2(1 - Delta/L), A0 = 2 sqrt(Delta/L), h = A0 cos(s)")
-def _p_small(ctx):
+@claim("P-small-wrinkles", SEC_M, "below Delta_F: P = 2(1 - Delta/L), A0 = 2 sqrt(Delta/L), h = A0 cos(s)",
+       paper=paper_p_small, mutation=perturb(at="P"))
+def _p_small(ctx, paper):
+    from .sec_wrinkle import _small_profile
+
     ser = PB.series_in_delta(3)
     dl = PB.delta_ratio
-    okP = ser["P"].coeff(dl, 0) == 2 and ser["P"].coeff(dl, 1) == -2
-    okA = ser["A_over_sqrt_delta"].coeff(dl, 0) == 2
+    okP = sp.expand(ser["P"].coeff(dl, 0) + ser["P"].coeff(dl, 1) * dl - paper["P"]) == 0
+    okA = sp.simplify(ser["A_over_sqrt_delta"].coeff(dl, 0) - paper["A0/sqrt(Delta/L)"]) == 0
+    # the shape h/A0 as k -> 0 (up to the mirror image h -> -h, itself a solution)
+    okS = _small_profile(ctx, odd=True, want=paper["shape"].subs(s, PB.model.s)).verdict == "holds-at-leading-order"
+    okP = okP and okS
     return Outcome("holds-at-leading-order" if okP and okA else "wrong",
                    f"P = {ser['P']} + O(delta^4); A/sqrt(delta) = {ser['A_over_sqrt_delta']} + O(delta^3)",
                    {"delta": "Delta/L, L = N pi", "profile": "h = -A cos(s) + O(k^2) (the printed sign is the mirror "
@@ -804,18 +1051,19 @@ def _p_small(ctx):
 
 @claim("P-above-transition", SEC_M,
        "above Delta_F: P = 2(1 - Delta_F/L) - 6 (Delta - Delta_F)/L; A0 = 2 lambda/L + 2 sqrt2 ((Delta - Delta_F)/L)^(1/2); "
-       "h = (2 lambda/L) cos(s) at the transition; Delta_F = lambda^2/L, P_F = 2 - 2 lambda^2/L^2")
-def _p_above(ctx):
+       "h = (2 lambda/L) cos(s) at the transition; Delta_F = lambda^2/L, P_F = 2 - 2 lambda^2/L^2",
+       paper=paper_p_above, mutation=perturb(at="A0"))
+def _p_above(ctx, paper):
     b = _branch()
     el = F.weak_elimination(4)
     p = el["p_of_t"]
     P_x = sp.expand(2 - sp.pi**2 / L**2 * p.subs(F.t, L**2 * _x / sp.pi**2))
-    printed = 2 * (1 - b.Delta_F / L) - 6 * _x
+    printed = paper["P"].subs(_DF, b.Delta_F)
     lead = sp.simplify(P_x.coeff(_x, 0) + P_x.coeff(_x, 1) * _x - printed) == 0
     A0x = sp.expand(F.weak_amplitudes(2)["A0_r"].subs(r, L / sp.pi * sp.sqrt(_x)))
-    okA = sp.simplify(A0x - (2 * lam / L + 2 * sp.sqrt(2) * sp.sqrt(_x))) == 0
-    okh = sp.simplify(b.h.subs(m, 0) - 2 * lam / L * sp.cos(s)) == 0
-    okF = sp.simplify(b.Delta_F - lam**2 / L) == 0 and sp.simplify(b.P_F - (2 - 2 * lam**2 / L**2)) == 0
+    okA = sp.simplify(A0x - paper["A0"]) == 0
+    okh = sp.simplify(b.h.subs(m, 0) - paper["h_F"]) == 0
+    okF = sp.simplify(b.Delta_F - paper["Delta_F"]) == 0 and sp.simplify(b.P_F - paper["P_F"]) == 0
     ok = lead and okA and okh and okF
     return Outcome("holds-at-leading-order" if ok else "wrong", f"P = {P_x} + O(x^4), x = (Delta - Delta_F)/L; A0 = {A0x} + O(m^2)",
                    {"continuity": "P_F = 2 - 2 Delta_F/L and A0(Delta_F) = 2 sqrt(Delta_F/L) = 4 pi/L: both branches meet "
@@ -823,10 +1071,13 @@ def _p_above(ctx):
                    corrected=None if ok else "see derived")
 
 
-@claim("text:slopes", SEC_M, "(dP/dDelta) = -2/L at Delta_F^- and -6/L at Delta_F^+", kind="text")
-def _slopes(ctx):
+@claim("text:slopes", SEC_M, "(dP/dDelta) = -2/L at Delta_F^- and -6/L at Delta_F^+", kind="text",
+       paper=paper_slopes, mutation=perturb(at=1))
+def _slopes(ctx, paper):
     sl = F.slopes(3)
-    ok = sp.simplify(sl["below_leading"] + 2 / L) == 0 and sp.simplify(sl["above"] + 6 / L) == 0
+    below_p, above_p = paper
+    ok = sp.simplify(sl["below_leading"] - below_p) == 0 and sp.simplify(sl["above"] - above_p) == 0
+    above_pred = float(sp.N(sp.sympify(above_p) * L, 30)) if not (sp.sympify(above_p) * L).free_symbols else None
     # Numeric: one-sided finite differences of the parametric branches at L = 21 pi, 40 digits.
     with mpmath.workdps(40):
         Lv = _L_FIG * mpmath.pi
@@ -844,7 +1095,8 @@ def _slopes(ctx):
         (Da, Pa), (Db, Pb) = _weak_closed(x, Lv), _weak_closed(2 * x, Lv)
         above_num = (Pb - Pa) / (Db - Da) * Lv
     below_pred = float(sp.N(sl["below"].subs(L, sp.Float(str(Lv), 40)) * sp.Float(str(Lv), 40), 30))
-    ok = ok and abs(float(below_num) - below_pred) < 1e-5 and abs(float(above_num) + 6) < 1e-9
+    ok = ok and abs(float(below_num) - below_pred) < 1e-5 and above_pred is not None and \
+        abs(float(above_num) - above_pred) < 1e-9
     return Outcome("holds-at-leading-order" if ok else "wrong",
                    f"below: {sl['below']} + O(L^-7); above: {sl['above']}",
                    {"periodic_P(delta)": str(sl["periodic_P_of_delta"]), "L_dP/dDelta_below_numeric_L=21pi": float(below_num),
@@ -858,12 +1110,13 @@ def _slopes(ctx):
 # =========================================================================== Sec. VI
 @claim("text:M-exp", SEC_D,
        "M_exp = 1 - A1/A0 = (1/2) sin^2(lambda pi/(2L)) m + O(m^2) = pi^2 lambda^2 m/(8 L^2) + O(m^2, lambda^4/L^4)",
-       kind="text")
-def _m_exp(ctx):
+       kind="text", paper=paper_m_exp, mutation=perturb(at="coefficient_of_m"))
+def _m_exp(ctx, paper):
     M = F.weak_amplitudes(2)["M_exp"]
     c1 = M.coeff(m, 1)
-    f1 = sp.Rational(1, 2) * sp.sin(lam * sp.pi / (2 * L)) ** 2
-    f2 = sp.pi**2 * lam**2 / (8 * L**2)
+    f1 = paper["coefficient_of_m"]
+    f2 = paper["leading_in_1/L"]
+    f1_num = lambdify(L, f1, "mpmath")
     ok1 = sp.simplify(sp.expand_trig(c1 - f1).rewrite(sp.cos)) == 0 or sp.simplify(c1 - f1) == 0
     lead = sp.limit(c1 * L**2, L, sp.oo)
     ok2 = sp.simplify(lead - f2 * L**2) == 0
@@ -872,7 +1125,7 @@ def _m_exp(ctx):
         mv = mpmath.mpf("1e-4")
         h, hp, e, _ = _profile(mv, Lv)
         Mnum = 1 - abs(h(mpmath.pi)) / abs(h(0))
-        rel = float(Mnum / (mv / 2 * mpmath.sin(mpmath.pi**2 / Lv) ** 2) - 1)
+        rel = float(Mnum / (mv * f1_num(Lv)) - 1)
     ok = ok1 and ok2 and abs(rel) < 1e-3
     return Outcome("holds" if ok else "wrong", f"M_exp = 1 - dn(2 pi K/L, m) = {M} + O(m^3)",
                    {"coefficient_of_m": str(c1), "L^2 * coefficient as L -> oo": str(lead),
@@ -880,11 +1133,12 @@ def _m_exp(ctx):
                    corrected=None if ok else f"M_exp = {M}")
 
 
-@claim("text:M-exp-Delta", SEC_D, "M_exp = (pi^2/sqrt2)(lambda/L) ((Delta - Delta_F)/L)^(1/2)", kind="text")
-def _m_exp_delta(ctx):
+@claim("text:M-exp-Delta", SEC_D, "M_exp = (pi^2/sqrt2)(lambda/L) ((Delta - Delta_F)/L)^(1/2)", kind="text",
+       paper=paper_m_exp_delta, mutation=perturb())
+def _m_exp_delta(ctx, paper):
     Mr = F.weak_amplitudes(2)["M_exp_r"]
     Mx = sp.expand(Mr.subs(r, L / sp.pi * sp.sqrt(_x)))
-    printed = sp.pi**2 / sp.sqrt(2) * lam / L * sp.sqrt(_x)
+    printed = paper
     lead = sp.limit(sp.simplify(Mx / sp.sqrt(_x)) * L, L, sp.oo)
     ok = sp.simplify(lead - printed / sp.sqrt(_x) * L) == 0
     return Outcome("holds-at-leading-order" if ok else "wrong", f"M_exp = {sp.simplify(Mx)} + O(x)",
@@ -895,24 +1149,25 @@ def _m_exp_delta(ctx):
 
 @claim("text:amplitude-predictions", SEC_D,
        "A/lambda = (1/pi)(Delta/L)^(1/2) below Delta_F; A0/lambda = lambda/(pi L) + (sqrt2/pi) x^(1/2), "
-       "A1/lambda = lambda/(pi L) + (sqrt2/pi) cos(2 pi^2/L) x^(1/2) above", kind="text")
-def _amp_pred(ctx):
+       "A1/lambda = lambda/(pi L) + (sqrt2/pi) cos(2 pi^2/L) x^(1/2) above", kind="text",
+       paper=paper_amplitude_predictions, mutation=perturb(at="A1/lambda"))
+def _amp_pred(ctx, paper):
     ser = PB.series_in_delta(2)
     A_lead = ser["A_over_sqrt_delta"].coeff(PB.delta_ratio, 0)  # A = A_lead sqrt(Delta/L)
-    ok_below = sp.simplify(A_lead / lam - 1 / sp.pi) == 0
+    ok_below = sp.simplify(A_lead / lam * sp.sqrt(PB.delta_ratio) - paper["A/lambda"]) == 0
     wa = F.weak_amplitudes(2)
     A0x = sp.expand(wa["A0_r"].subs(r, L / sp.pi * sp.sqrt(_x)) / lam)
     A1x = sp.expand(wa["A1_r"].subs(r, L / sp.pi * sp.sqrt(_x)) / lam)
-    p0 = lam / (sp.pi * L) + sp.sqrt(2) / sp.pi * sp.sqrt(_x)
-    p1 = lam / (sp.pi * L) + sp.sqrt(2) / sp.pi * sp.cos(2 * sp.pi**2 / L) * sp.sqrt(_x)
+    p0, p1 = paper["A0/lambda"], paper["A1/lambda"]
     ok = ok_below and sp.simplify(A0x - p0) == 0 and sp.simplify(A1x - p1) == 0
     return Outcome("holds-at-leading-order" if ok else "wrong", f"A/lambda = {A_lead / lam} sqrt(Delta/L); A0/lambda = {A0x}; A1/lambda = {A1x}",
                    {"note": "leading order in Delta/L below, in m ~ (L (Delta - Delta_F))^(1/2) above"},
                    corrected=None if ok else "amplitudes differ")
 
 
-@claim("text:xi-L-excess", SEC_D, "the displacement at xi = L exceeds Delta_F by only 0.4%", kind="text")
-def _xi_excess(ctx):
+@claim("text:xi-L-excess", SEC_D, "the displacement at xi = L exceeds Delta_F by only 0.4%", kind="text",
+       paper=lambda: printed("0.4"), corrected=lambda: printed("0.032"), mutation=scale(0.05))
+def _xi_excess(ctx, paper):
     got = F.xi_equals_L(30)
     oc = F.observed_critical()
     with mpmath.workdps(30):
@@ -925,7 +1180,8 @@ def _xi_excess(ctx):
           "note": "0.4% is the excess at m ~ 0.30 (the upper end of the footnote's range m* = 0.1..0.3), not at xi = L"}
     if not ok_num:
         return Outcome("wrong", f"excess {pct:.4f}%", ev, corrected="numeric routes disagree")
-    if abs(pct - 0.4) < 0.05:
+    ev["printed_percent"] = str(paper)
+    if agrees_with_printed(pct, paper):
         return Outcome("holds", f"excess {pct:.4f}%", ev)
     return Outcome("wrong", f"Delta(xi = L)/Delta_F - 1 = {pct:.4f}%", ev,
                    corrected=f"at xi = L (m = {float(got['m']):.4f}) the displacement exceeds Delta_F by only "
@@ -935,11 +1191,12 @@ def _xi_excess(ctx):
 @claim("footnote:observed-critical", SEC_D,
        "(commented-out) kappa~ = -[h''(0)/h(0)]^(1/2), kappa~^2 = 4 m K^2/L^2; observed when kappa~ <~ 1/L, so m* >~ 0.1; "
        "P_F(m* ~ 0.1..0.3) >~ 2 - (1.001..1.011) 8 pi^2/L; Delta_F(m* ~ 0.1..0.3) >~ (1.0035..1.0039) 4 pi^2/L",
-       kind="footnote")
-def _observed(ctx):
+       kind="footnote", paper=paper_observed_critical, corrected=corrected_observed_critical,
+       mutation=negate(at="observable_if"))
+def _observed(ctx, paper):
     b = _branch()
     kt2 = sp.simplify(1 / b.xi**2)
-    ok_k = sp.simplify(kt2 - 4 * m * K(m) ** 2 / L**2) == 0
+    ok_k = sp.simplify(kt2 - paper["kappa~^2"]) == 0
     oc = F.observed_critical()
     xm = F.xi_equals_L(30)["m"]
     with mpmath.workdps(30):
@@ -956,6 +1213,25 @@ def _observed(ctx):
                  f"(L^2, not L), and Delta_F(m* = 0.1..0.3) >~ ({float(oc['0.1']['Delta_ratio']):.5f}.."
                  f"{float(oc['0.3']['Delta_ratio']):.4f}) 4 pi^2/L: the lower factor is 1.00035, not 1.0035")
     ok = ok_k and agree < 1e-25
+    # The printed parts against the derived ones.  kappa~ = 1/xi and the transition is seen once xi <~ L
+    # (Sec. VI), so kappa~ >~ 1/L; P falls and Delta grows with m on the branch, so at m >= m* the load is
+    # below P(m*) and the displacement above Delta(m*); P_F = 2 - 8 pi^2/L^2 sets the power of L.
+    P_falls = ref["0.3"]["P_ratio"] > ref["0.1"]["P_ratio"]  # P = 2 - ratio 8 pi^2/L^2
+    D_grows = ref["0.3"]["Delta_ratio"] > ref["0.1"]["Delta_ratio"]
+    power = next((p for p in (1, 2, 3) if not sp.simplify((2 - b.P_F) * L**p).has(L)), None)
+    parts = {
+        "observable_if": paper["observable_if"][1] == ">=",
+        "m*": agrees_with_printed(xm, paper["m*"]),
+        "P_F relation": paper["P_F"]["relation"] == ("<=" if P_falls else ">="),
+        "P_F factors": all(agrees_with_printed(oc[k2]["P_ratio"], f) for k2, f in zip(("0.1", "0.3"), paper["P_F"]["factors"])),
+        "P_F power of L": paper["P_F"]["power_of_L"] == power,
+        "Delta_F relation": paper["Delta_F"]["relation"] == (">=" if D_grows else "<="),
+        "Delta_F factors": all(agrees_with_printed(oc[k2]["Delta_ratio"], f)
+                               for k2, f in zip(("0.1", "0.3"), paper["Delta_F"]["factors"])),
+    }
+    ev["printed_parts_agree"] = parts
+    if ok and all(parts.values()):
+        return Outcome("holds", f"kappa~^2 = {kt2}; ratios {vals}", ev)
     return Outcome("holds-with-correction" if ok else "wrong", f"kappa~^2 = {kt2}; ratios {vals}", ev, corrected=corrected)
 
 

@@ -24,10 +24,20 @@ import sympy as sp
 
 from asymptotics import multiscale as MS
 
-from ..references.stability import null_mode_eps
-from .base import Outcome, claim
+from .base import Outcome, claim, perturb
 
 SEC = "sec_transition"
+_L = sp.Symbol("L", positive=True)
+
+
+def paper_wrinkles_stable():
+    """Fig. 5 and Sec. V: extended wrinkles are the stable state for 0 < Delta < lambda^2/L (lambda = 2 pi)."""
+    return {"stable_up_to": (2 * sp.pi) ** 2 / _L}
+
+
+def corrected_wrinkles_stable():
+    """Corrected: stable only up to Delta_F/4 = lambda^2/(4 L) = pi^2/L."""
+    return {"stable_up_to": (2 * sp.pi) ** 2 / (4 * _L)}
 
 
 def envelope_thresholds():
@@ -53,17 +63,17 @@ def envelope_thresholds():
     "text:wrinkles-stable-below-DeltaF",
     SEC,
     "for 0 < Delta < lambda^2/L the sheet forms extended (stable) wrinkles; a fold forms beyond (Fig. 5, Sec. V)",
-    kind="caption",
+    kind="caption", paper=paper_wrinkles_stable, corrected=corrected_wrinkles_stable, mutation=perturb(at="stable_up_to"),
 )
-def _wrinkles_stable(ctx):
+def _wrinkles_stable(ctx, paper):
     taus, (a, curv) = envelope_thresholds()
-    L = sp.Symbol("L", positive=True)
+    L = _L
     # wrinkles: P = 2 - 2 Delta/L + ..., eps^2 = 2 - P, so Delta = tau^2/(2L) at leading order
     deltas = {n: sp.simplify(t**2 / (2 * L)) for n, t in taus.items()}
     full = {}
     for N in (21, 41):
-        e_odd = null_mode_eps(N, "odd")
-        e_even = null_mode_eps(N, "even")
+        e_odd = ctx.null_mode(N, "odd")["eps"]
+        e_even = ctx.null_mode(N, "even")["eps"]
         full[N] = {
             "epsL_odd/(2^(1/2) pi)": e_odd * N * math.pi / (math.sqrt(2) * math.pi),
             "epsL_even/(2^(3/2) pi)": e_even * N * math.pi / (2 * math.sqrt(2) * math.pi),
@@ -84,8 +94,15 @@ def _wrinkles_stable(ctx):
         "bifurcating_branch": "python -m verify transitions --L-over-lambda 3.5: supercritical pitchfork, two mirror "
                               "branches of index 0 and lower energy, largest |h| near an end",
     }
+    derived_limit = deltas[1] if first_is_odd else deltas[2]
+    ev["stable_up_to"] = {"derived": sp.sstr(derived_limit), "printed": sp.sstr(paper["stable_up_to"])}
+    if sp.simplify(derived_limit - paper["stable_up_to"]) == 0:
+        return Outcome("holds-at-leading-order",
+                       "the even mode is the first to go unstable" if not first_is_odd else
+                       f"uniform wrinkles stable up to Delta = {deltas[1]}, where an odd envelope mode takes over", ev)
     if not first_is_odd:
-        return Outcome("holds-at-leading-order", "the even mode is the first to go unstable", ev)
+        return Outcome("wrong", f"uniform wrinkles stable up to Delta = {derived_limit}", ev,
+                       corrected=f"stable up to Delta = {derived_limit}")
     return Outcome(
         "wrong",
         f"uniform wrinkles lose stability at Delta = {deltas[1]} = Delta_F/4 to an odd envelope mode",

@@ -30,7 +30,7 @@ from asymptotics import periodic as PB
 from asymptotics.jacobi import E, K, dn, jacobi_reduce
 from asymptotics.landau import Density, S, m, tau
 
-from .base import Outcome, claim
+from .base import Outcome, agrees_with_printed, claim, perturb, printed, scale
 
 SEC_T = "sec_transition"
 SEC_L = "sec_landau"
@@ -89,12 +89,32 @@ def paper_Deltacc():
 
 def paper_DeltaF_decimal():
     """Text under Eq. (Deltacc): Delta_F ~ 39.5/L, correcting an earlier 48/L."""
-    return (sp.Rational(395, 10), 48)
+    return (printed("39.5"), 48)
 
 
 def paper_slopes():
     """Sec. V B: dP/dDelta = -2/L below and -6/L above Delta_F."""
     return (-2 / L, -6 / L)
+
+
+def paper_landau_claim():
+    """Eq. (Landau) with its normalisation and G_W, as printed under it."""
+    return {"Delta_G": paper_landau(), "norm": paper_landau_norm(), "G_W": paper_G_W()}
+
+
+def paper_bcm_no_solution():
+    """Text of Sec. V: Eq. (bcm) has no root m below eps L = 2^(3/2) pi, m = 0 at it, one root m > 0 above."""
+    return {"threshold": 2 ** sp.Rational(3, 2) * sp.pi, "roots_below": 0, "roots_above": 1}
+
+
+def paper_second_order():
+    """Sec. V: P continuous, slopes -2/L and -6/L, and the wrinkles are the stable state up to Delta_F (ratio 1)."""
+    return {"slopes": paper_slopes(), "P_continuous": True, "wrinkles_stable_up_to/Delta_F": sp.Integer(1)}
+
+
+def corrected_second_order():
+    """The same, with the wrinkles stable only up to Delta_F/4 once envelopes of both parities are allowed."""
+    return {"slopes": paper_slopes(), "P_continuous": True, "wrinkles_stable_up_to/Delta_F": sp.Rational(1, 4)}
 
 
 # --- the density and the numeric references ------------------------------------
@@ -164,14 +184,14 @@ def _series(order, dens, norm):
 
 
 # --- Eq. (control-parameter) and the threshold ----------------------------------
-@claim("control-parameter", SEC_T, "tau = eps L, tau_F = eps_F L = 2^(3/2) pi", paper=paper_tau_F)
-def _control_parameter(ctx):
+@claim("control-parameter", SEC_T, "tau = eps L, tau_F = eps_F L = 2^(3/2) pi", paper=paper_tau_F, mutation=perturb())
+def _control_parameter(ctx, paper):
     tF = LD.tau_critical()
-    exact = sp.simplify(tF - paper_tau_F()) == 0
+    exact = sp.simplify(tF - paper) == 0
     with mpmath.workdps(30):
         num = 4 * mpmath.sqrt(2) * mpmath.ellipk(0)  # Eq. (bcm) at m = 0 with mpmath's K
-        printed = 2 ** mpmath.mpf(1.5) * mpmath.pi
-        rel = float(abs(num - printed) / printed)
+        printed_v = mpmath.mpf(str(sp.N(paper, 40)))
+        rel = float(abs(num - printed_v) / printed_v)
     ok = exact and rel < 1e-28
     ev = {
         "derived_tau_F": sp.sstr(tF),
@@ -186,8 +206,8 @@ def _control_parameter(ctx):
 
 @claim("text:bcm-no-solution", SEC_T,
        "below eps L = 2^(3/2) pi Eq. (bcm) has no solution for m; at it m = 0 is the unique solution; above, a unique m > 0",
-       kind="text")
-def _bcm_no_solution(ctx):
+       kind="text", paper=paper_bcm_no_solution, mutation=perturb(at="threshold"))
+def _bcm_no_solution(ctx, paper):
     mono = LD.bcm_monotonicity()
     ratio = mono["f_prime_over_D"]
     Dp_ok = sp.simplify(mono["D_prime"] - sp.Rational(3, 2) * (K(m) - E(m))) == 0
@@ -204,8 +224,13 @@ def _bcm_no_solution(ctx):
         f_minus = [4 * mpmath.sqrt(2 - mm) * mpmath.ellipk(mm) for mm in (mpmath.mpf("-0.1"), mpmath.mpf("-0.01"))]
         below = all(v > tF for v in f_minus)
         roots = {str(t): mpmath.nstr(bcm_root(tF * (1 + mpmath.mpf(t))), 12) for t in ("1e-6", "0.01", "0.5")}
-    ok = Dp_ok and D0_ok and factor_ok and incr and Dmin > 0
+    # f(0) = 4 sqrt(2) K(0) is the threshold; f increasing: no root below it, exactly one above
+    thr_ok = sp.simplify(4 * sp.sqrt(2) * K(0) - paper["threshold"]) == 0
+    mono_ok = Dp_ok and D0_ok and factor_ok and incr and Dmin > 0
+    counts_ok = mono_ok and paper["roots_below"] == 0 and paper["roots_above"] == 1
+    ok = thr_ok and counts_ok
     ev = {
+        "threshold_f(0)_equals_printed": thr_ok,
         "proof": "f(m) = 4 sqrt(2-m) K(m); f'(m) = 2 D(m)/(m sqrt(2-m)(1-m)) with D = (2-m)E - 2(1-m)K; "
                  "D(0) = 0 and D'(m) = 3(K - E)/2 > 0 on (0,1), so D > 0 and f increases from f(0) = tau_F to "
                  "infinity (K -> infinity as m -> 1)",
@@ -226,15 +251,15 @@ def _bcm_no_solution(ctx):
 
 
 # --- Sec. V A ----------------------------------------------------------------------
-@claim("H1star", SEC_L, "H_1^* = 2/sqrt(2-m) dn(2K(m) S/tau, m)", paper=paper_H1star)
-def _H1star(ctx):
+@claim("H1star", SEC_L, "H_1^* = 2/sqrt(2-m) dn(2K(m) S/tau, m)", paper=paper_H1star, mutation=perturb())
+def _H1star(ctx, paper):
     dens, src = density()
     # built from Eq. (amplitudesolution) with kappa in the argument replaced from Eq. (bcm)
     kap_sym = sp.Symbol("kappa", positive=True)
     kap_arg = sp.solve(sp.Eq(kap_sym * tau, 2 * K(m)), kap_sym)[0]
     built = 4 * LD.kappa() * dn(kap_arg * S, m)
-    same = sp.simplify(built - paper_H1star()) == 0
-    H = paper_H1star()
+    same = sp.simplify(built - paper) == 0
+    H = paper
     dH = sp.diff(H, S)
     ends = [sp.simplify(dH.subs(S, e * tau / 2)) for e in (1, -1)]
     # Euler-Lagrange residual of the density a H'^2 + b H^2 - c H^4: 2a H'' - 2b H + 4c H^3
@@ -284,18 +309,23 @@ def _coefficients_of(poly_expr, order):
 
 @claim("Landau", SEC_L,
        "Delta G ~ (tau_F^2 - tau^2)(m^2 + m^3) + (3/128)(35 tau_F^2 - 33 tau^2) m^4, Delta G = 32 L (G - G_W)/eps^2, G_W = L eps^4/4",
-       paper=paper_landau)
-def _landau(ctx):
+       paper=paper_landau_claim, mutation=perturb(at="Delta_G"))
+def _landau(ctx, paper):
     dens, src = density()
-    norm = paper_landau_norm()
+    norm = paper["norm"]
     derived = _series(6, dens, norm)
-    printed = _coefficients_of(paper_landau(), 4)
+    printed = _coefficients_of(paper["Delta_G"], 4)
     diffs = {j: sp.simplify(derived[j] - printed[j]) for j in range(5)}
     matches = all(v == 0 for v in diffs.values())
     ratios = {j: sp.simplify(derived[j] / printed[j]) for j in range(2, 5) if printed[j] != 0}
     const_ratio = len(set(ratios.values())) == 1 and all(r.free_symbols == set() for r in ratios.values())
+    if not (matches or const_ratio):  # no numbers can rescue a different polynomial
+        return Outcome("wrong", " + ".join(f"({sp.sstr(derived[j])}) m^{j}" for j in range(5)),
+                       {"coefficient_differences_vs_printed": {j: sp.sstr(v) for j, v in diffs.items()},
+                        "density": f"{dens.as_tuple()} from {src}"},
+                       corrected=f"Delta G = {sp.sstr(sum(derived[j] * m**j for j in range(5)))} + O(m^5)")
     G_W = LD.wrinkle_energy(dens)["G_W"]
-    GW_ok = sp.simplify(G_W - paper_G_W()) == 0
+    GW_ok = sp.simplify(G_W - paper["G_W"]) == 0
     general = LD.landau_series(4, LD.density_symbols(), norm)
     printed_density = _series(4, PRINTED_DENSITY, norm)
     higher = {j: _in_tau_F(derived[j]) for j in (5, 6)}
@@ -354,14 +384,15 @@ def _landau(ctx):
                    corrected=f"Delta G = {sp.sstr(sum(derived[j] * m**j for j in range(5)))} + O(m^5)")
 
 
-@claim("mtau", SEC_L, "m ~ 8 [(tau - tau_F)/(3 tau_F)]^(1/2)", paper=paper_mtau)
-def _mtau(ctx):
+@claim("mtau", SEC_L, "m ~ 8 [(tau - tau_F)/(3 tau_F)]^(1/2)", paper=paper_mtau, mutation=perturb())
+def _mtau(ctx, paper):
     dens, src = density()
     tF = LD.tau_F
     from_bcm = LD.m_of_tau_series(3)
     from_landau4 = LD.landau_minimiser_series(dens, 4, 2)
     from_landau6 = LD.landau_minimiser_series(dens, 6, 3)
-    printed = sp.expand(sp.simplify(paper_mtau().subs(tau, tF * (1 + _r**2))))
+    printed = sp.expand(sp.simplify(paper.subs(tau, tF * (1 + _r**2))))
+    pr_of_x = sp.lambdify(_r, sp.simplify(printed), "mpmath")
     lead = from_bcm.coeff(_r, 1)
     lead_ok = sp.simplify(lead - printed.coeff(_r, 1)) == 0 and sp.simplify(from_landau4.coeff(_r, 1) - lead) == 0
     nxt_bcm = from_bcm.coeff(_r, 2)
@@ -373,7 +404,7 @@ def _mtau(ctx):
         for xv in ("1e-2", "1e-4", "1e-6", "1e-8"):
             xx = mpmath.mpf(xv)
             root = bcm_root(tFn * (1 + xx))
-            pr = 8 * mpmath.sqrt(xx / 3)
+            pr = pr_of_x(mpmath.sqrt(xx))
             rows.append({"x": xv, "m_bcm": mpmath.nstr(root, 15), "printed": mpmath.nstr(pr, 15),
                          "(m - printed)/(printed sqrt(x))": mpmath.nstr((root - pr) / (pr * mpmath.sqrt(xx)), 8)})
     # the relative error of the printed form / sqrt(x) tends to mu_2/mu_1 (a constant): leading order only
@@ -400,15 +431,15 @@ def _mtau(ctx):
                    corrected=None if ok else f"m = {sp.sstr(from_bcm)}")
 
 
-@claim("Pcc", SEC_L, "P_F = P_W - tau_F^2/L^2 = 2 - 8 pi^2/L^2", paper=paper_Pcc)
-def _pcc(ctx):
+@claim("Pcc", SEC_L, "P_F = P_W - tau_F^2/L^2 = 2 - 8 pi^2/L^2", paper=paper_Pcc, mutation=perturb(at=1))
+def _pcc(ctx, paper):
     cv = LD.critical_values()
-    forms = paper_Pcc()
+    forms = paper
     exact = all(sp.simplify(cv["P_F"] - f) == 0 for f in forms) and sp.simplify(cv["P_fold_m0"] - cv["P_F"]) == 0
     with mpmath.workdps(30):
         Lv = 21 * mpmath.pi  # L/lambda = 10.5 (Fig. 4)
         fold = 2 - 16 * 2 * mpmath.ellipk(0) ** 2 / Lv**2  # Eq. (pressure-fold) at m = 0, mpmath's K
-        printed = 2 - 8 * mpmath.pi**2 / Lv**2
+        printed = sp.lambdify(L, forms[1], "mpmath")(Lv)
         rel = float(abs(fold - printed) / printed)
     ok = exact and rel < 1e-28
     ev = {"route_paper": "tau_F in Eq. (def-eps): P_F = 2 - (tau_F/L)^2",
@@ -417,15 +448,15 @@ def _pcc(ctx):
     return Outcome("holds" if ok else "wrong", f"P_F = {sp.sstr(cv['P_F'])}", ev, corrected=None if ok else f"P_F = {cv['P_F']}")
 
 
-@claim("Deltacc", SEC_L, "Delta_F = tau_F^2/(2L) = 4 pi^2/L", paper=paper_Deltacc)
-def _deltacc(ctx):
+@claim("Deltacc", SEC_L, "Delta_F = tau_F^2/(2L) = 4 pi^2/L", paper=paper_Deltacc, mutation=perturb(at=1))
+def _deltacc(ctx, paper):
     cv = LD.critical_values()
-    forms = paper_Deltacc()
+    forms = paper
     exact = all(sp.simplify(cv["Delta_F"] - f) == 0 for f in forms) and sp.simplify(cv["Delta_fold_m0"] - cv["Delta_F"]) == 0
     with mpmath.workdps(30):
         Lv = 21 * mpmath.pi
         fold = 16 * mpmath.ellipk(0) * mpmath.ellipe(0) / Lv  # Eq. (Deltafold) at m = 0
-        printed = 4 * mpmath.pi**2 / Lv
+        printed = sp.lambdify(L, forms[1], "mpmath")(Lv)
         rel = float(abs(fold - printed) / printed)
     ok = exact and rel < 1e-28
     ev = {"route_paper": "P_F in Eq. (pressure-wrinkle) P = 2(1 - Delta/L), solved for Delta",
@@ -438,14 +469,14 @@ def _deltacc(ctx):
 
 
 @claim("text:DeltaF-39.5", SEC_L, "Delta_F ~ 39.5/L corrects an earlier, higher estimate Delta_F = 48/L", kind="text",
-       paper=paper_DeltaF_decimal)
-def _deltaF_decimal(ctx):
+       paper=paper_DeltaF_decimal, mutation=scale(1e-2, at=0))
+def _deltaF_decimal(ctx, paper):
     cv = LD.critical_values()
     coeff = sp.simplify(cv["Delta_F"] * L)
-    printed, older = paper_DeltaF_decimal()
+    shown, older = paper
     with mpmath.workdps(30):
         val = mpmath.mpf(str(sp.N(coeff, 40)))
-    rounds = abs(val - mpmath.mpf(str(sp.N(printed, 40)))) <= mpmath.mpf("0.05")  # 39.5 is given to 3 figures
+    rounds = agrees_with_printed(val, shown)  # 39.5 is given to 3 figures
     higher = older > val
     ok = rounds and higher
     ev = {"L_Delta_F": sp.sstr(coeff), "value_30_digits": mpmath.nstr(val, 30), "rounds_to_39.5": rounds,
@@ -458,12 +489,13 @@ def _deltaF_decimal(ctx):
 
 @claim("text:second-order-transition", SEC_T,
        "wrinkles give way to a fold through a continuous, second-order transition at Delta_F = lambda^2/L", kind="text",
-       paper=paper_slopes)
-def _second_order(ctx):
+       paper=paper_second_order, corrected=corrected_second_order,
+       mutation=perturb(at="wrinkles_stable_up_to/Delta_F"))
+def _second_order(ctx, paper):
     dens, src = density()
     sl = LD.transition_slopes(dens)
-    below, above = paper_slopes()
-    cont = sp.simplify(sl["P_wrinkle_at_DeltaF"] - sl["P_fold_at_m0"]) == 0
+    below, above = paper["slopes"]
+    cont = (sp.simplify(sl["P_wrinkle_at_DeltaF"] - sl["P_fold_at_m0"]) == 0) == paper["P_continuous"]
     slopes_ok = sp.simplify(sl["slope_wrinkle"] - below) == 0 and sp.simplify(sl["slope_fold"] - above) == 0
     jump = sp.simplify(sl["slope_fold"] - sl["slope_wrinkle"])
     # E(Delta) = int P dDelta: P continuous, dP/dDelta jumps -> second derivative of E jumps
@@ -507,7 +539,11 @@ def _second_order(ctx):
     from .sec_stability import envelope_thresholds
 
     taus, _ = envelope_thresholds()
-    if taus[1] < taus[2]:
+    # Delta = tau^2/(2L) at leading order: the first instability over Delta_F is (tau_first/tau_F)^2
+    stable_ratio = sp.simplify((min(taus[1], taus[2]) / taus[2]) ** 2)
+    ev["wrinkles_stable_up_to/Delta_F"] = {"derived": sp.sstr(stable_ratio),
+                                           "printed": sp.sstr(paper["wrinkles_stable_up_to/Delta_F"])}
+    if sp.simplify(stable_ratio - paper["wrinkles_stable_up_to/Delta_F"]) != 0:
         ev["odd_mode"] = (f"the uniform envelope loses stability to an odd mode at tau = {taus[1]} < tau_F = {taus[2]}, "
                           "i.e. Delta = Delta_F/4: see text:wrinkles-stable-below-DeltaF")
         return Outcome("holds-with-correction", derived, ev,

@@ -17,10 +17,37 @@ import sympy as sp
 from asymptotics import periodic as PB
 from asymptotics.jacobi import K
 
-from .base import Outcome, claim
+from .base import Outcome, claim, negate, perturb, relation_holds, scale
 
 SEC = "sec_pressure_period"
 _k = PB.k
+_L = sp.Symbol("L", positive=True)
+
+
+# --- transcriptions ---------------------------------------------------------------
+def paper_kstar():
+    """Text of Sec. III B: Delta(k*)/L ~ (k*)^2 = 2 pi/(3 L)."""
+    return 2 * sp.pi / (3 * _L)
+
+
+def paper_n_equals_N():
+    """Text of Sec. III B: for L >= 3 lambda, Delta(k*) >= Delta_F (so n = N up to the transition)."""
+    return {"L/lambda_from": 3, "assertion": ("Delta(k*)", ">=", "Delta_F")}
+
+
+def paper_k_below():
+    """Text of Sec. III B: for L >= 3 lambda the relevant k are below 1/3."""
+    return {"L/lambda_from": 3, "assertion": ("k at Delta_F", "<", sp.Rational(1, 3))}
+
+
+def paper_delta_below():
+    """Text of Sec. III B: Delta/L <= 1/9 ~ 0.11 on the periodic branch (L >= 3 lambda)."""
+    return {"bound": sp.Rational(1, 9), "decimal": 0.11}
+
+
+def paper_deltaF_35():
+    """Text of Sec. III: Delta_F/lambda = 0.2857 at L/lambda = 3.5."""
+    return {"L/lambda": 3.5, "Delta_F/lambda": 0.2857}
 
 
 def _load_mp(k, L, n):
@@ -57,9 +84,11 @@ def kstar_leading_order():
     return sols[0]
 
 
-@claim("text:kstar", SEC, "Delta(k*)/L ~ (k*)^2 = 2 pi/(3L) = lambda/(3L)", kind="text")
-def _kstar(ctx):
+@claim("text:kstar", SEC, "Delta(k*)/L ~ (k*)^2 = 2 pi/(3L) = lambda/(3L)", kind="text", paper=paper_kstar,
+       mutation=perturb())
+def _kstar(ctx, paper):
     c = kstar_leading_order()  # k*^2 ~ c/N = c pi / L
+    printed = sp.lambdify(_L, paper, "mpmath")
     rows = {}
     with mpmath.workdps(40):
         for N in (7, 11, 21, 41, 101):
@@ -68,10 +97,10 @@ def _kstar(ctx):
             rows[N] = {
                 "k*^2": float(ks**2),
                 "Delta(k*)/L": float(_delta_over_L_mp(ks)),
-                "2pi/(3L)": float(2 * mpmath.pi / (3 * L)),
-                "rel_diff": float(_delta_over_L_mp(ks) / (2 * mpmath.pi / (3 * L)) - 1),
+                "printed": float(printed(L)),
+                "rel_diff": float(_delta_over_L_mp(ks) / printed(L) - 1),
             }
-    ok = c == sp.Rational(2, 3)
+    ok = sp.simplify(c * sp.pi / _L - paper) == 0
     rel = [abs(r["rel_diff"]) for r in rows.values()]
     shrinking = all(a > b for a, b in zip(rel, rel[1:]))
     return Outcome(
@@ -82,8 +111,10 @@ def _kstar(ctx):
     )
 
 
-@claim("text:n-equals-N", SEC, "for L >= 3 lambda the optimal n is always N (L = N pi), i.e. Delta(k*) >= Delta_F", kind="text")
-def _n_equals_N(ctx):
+@claim("text:n-equals-N", SEC, "for L >= 3 lambda the optimal n is always N (L = N pi), i.e. Delta(k*) >= Delta_F", kind="text",
+       paper=paper_n_equals_N, mutation=negate(at="assertion"))
+def _n_equals_N(ctx, paper):
+    _, rel, _ = paper["assertion"]
     rows = {}
     with mpmath.workdps(30):
         for N in range(4, 15):
@@ -91,43 +122,52 @@ def _n_equals_N(ctx):
             ks = kstar(N)
             D_star = _delta_over_L_mp(ks) * L
             D_F = 4 * mpmath.pi**2 / L
-            rows[N] = {"L/lambda": N / 2, "Delta(k*)": float(D_star), "Delta_F": float(D_F), "n=N up to Delta_F": bool(D_star >= D_F)}
-    first = min(N for N, r in rows.items() if all(rows[M]["n=N up to Delta_F"] for M in rows if M >= N))
-    ok = first / 2 <= 3
+            rows[N] = {"L/lambda": N / 2, "Delta(k*)": float(D_star), "Delta_F": float(D_F),
+                       "n=N up to Delta_F": bool(relation_holds(D_star, rel, D_F))}
+    holding = [N for N, r in rows.items() if all(rows[M]["n=N up to Delta_F"] for M in rows if M >= N)]
+    first = min(holding) if holding else None
+    ok = first is not None and first / 2 <= paper["L/lambda_from"]
     return Outcome(
         "holds" if ok else "wrong",
-        f"Delta(k*) >= Delta_F = 4 pi^2/L for every L/lambda >= {first / 2} among N = 4..14",
+        f"Delta(k*) {rel} Delta_F = 4 pi^2/L for every L/lambda >= {None if first is None else first / 2} among N = 4..14",
         {"by_N": rows, "note": "Delta_F is the theory's 4 pi^2/L; the exact transition needs the boundary-value solver"},
-        corrected=None if ok else f"n = N holds only for L/lambda >= {first / 2}",
+        corrected=None if ok else f"n = N holds only for L/lambda >= {None if first is None else first / 2}",
     )
 
 
-@claim("text:k-below-1/3", SEC, "for L >= 3 lambda the relevant k are below 1/3", kind="text")
-def _k_below(ctx):
+@claim("text:k-below-1/3", SEC, "for L >= 3 lambda the relevant k are below 1/3", kind="text",
+       paper=paper_k_below, mutation=negate(at="assertion"))
+def _k_below(ctx, paper):
+    _, rel, bound = paper["assertion"]
     with mpmath.workdps(30):
-        # At L = 3 lambda (N = 6), the periodic branch ends at Delta_F/L = lambda^2/L^2 = 1/9.
-        target = mpmath.mpf(1) / 9
+        # At the shortest length the periodic branch reaches furthest: Delta_F/L = (lambda/L)^2.
+        target = 1 / mpmath.mpf(paper["L/lambda_from"]) ** 2
         m = mpmath.findroot(lambda m: _delta_over_L_mp(mpmath.sqrt(m)) - target, target)
         k_end = mpmath.sqrt(m)
-    ok = k_end < mpmath.mpf(1) / 3
-    return Outcome("holds" if ok else "wrong", f"k at Delta/L = 1/9: {mpmath.nstr(k_end, 12)}",
-                   {"k_end": float(k_end), "margin_below_1/3": float(mpmath.mpf(1) / 3 - k_end)},
+        bound_mp = mpmath.mpf(sp.Rational(bound).p) / sp.Rational(bound).q
+    ok = bool(relation_holds(k_end, rel, bound_mp))
+    return Outcome("holds" if ok else "wrong", f"k at Delta/L = {mpmath.nstr(target, 6)}: {mpmath.nstr(k_end, 12)}",
+                   {"k_end": float(k_end), "margin_below_bound": float(bound_mp - k_end)},
                    corrected=None if ok else f"k reaches {k_end}")
 
 
-@claim("text:DeltaL-below-1/9", SEC, "the maximum relative compression on the periodic branch is Delta/L <= 1/9 ~ 0.11", kind="text")
-def _delta_below(ctx):
+@claim("text:DeltaL-below-1/9", SEC, "the maximum relative compression on the periodic branch is Delta/L <= 1/9 ~ 0.11", kind="text",
+       paper=paper_delta_below, mutation=perturb(at="bound"))
+def _delta_below(ctx, paper):
     lam, L = sp.symbols("lambda L", positive=True)
     worst = (lam**2 / L**2).subs(L, 3 * lam)
-    ok = worst == sp.Rational(1, 9)
+    # 0.11 is 1/9 to two decimals: it must round to it
+    ok = worst == paper["bound"] and abs(float(worst) - paper["decimal"]) < 0.005
     return Outcome("holds" if ok else "wrong", f"Delta_F/L = lambda^2/L^2 <= {worst} for L >= 3 lambda",
                    {"value": float(worst)}, corrected=None if ok else str(worst))
 
 
-@claim("text:DeltaF-L3.5", "sec_wrinkle", "Delta_F/lambda = 0.2857 for L/lambda = 3.5 (from Delta_F = lambda^2/L)", kind="text")
-def _deltaF_35(ctx):
-    v = sp.Rational(2, 7)  # Delta_F/lambda = lambda/L = 1/3.5
-    ok = abs(float(v) - 0.2857) < 5e-5
+@claim("text:DeltaF-L3.5", "sec_wrinkle", "Delta_F/lambda = 0.2857 for L/lambda = 3.5 (from Delta_F = lambda^2/L)", kind="text",
+       paper=paper_deltaF_35, mutation=scale(1e-2, at="Delta_F/lambda"))
+def _deltaF_35(ctx, paper):
+    v = 1 / sp.nsimplify(paper["L/lambda"])  # Delta_F/lambda = lambda/L
+    # printed to four decimals: it must round to the exact value
+    ok = abs(float(v) - paper["Delta_F/lambda"]) < 5e-5
     return Outcome("holds" if ok else "wrong", f"lambda/L = {v} = {float(v):.6f}",
                    {"note": "arithmetic of Delta_F = lambda^2/L; whether the full problem's transition is there is "
                             "text:numerics-periodic-0.2825 (boundary-value solver)"},

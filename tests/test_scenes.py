@@ -1,0 +1,338 @@
+"""The scenes: every built-in figure renders, the CSV numbers hold against independent references, users' files.
+
+References share no code with what they check: the periodic load from
+mpmath's own ellipk/ellipe with findroot for Delta/L -> m (Eqs.
+delta-period-final, p-period-final), the fold branch likewise (Eqs.
+Deltafold, pressure-fold), the infinite-sheet amplitudes by mpmath
+quadrature of sin(phi) (not the closed form of Eq. elastica-hydro that the
+scene evaluates), the deltas of Appendix B by mpmath findroot at 40 digits
+(``verify.claims.sec_appendix_b.certified_deltas``, against the scene's
+series or float64 roots) and the singular points by the shooting of the
+linearised problem (against the collocation's).  Each comparison is against
+the error estimate the scene itself reports for the curve: that estimate is
+the claim under test.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+
+import mpmath
+import numpy as np
+import pytest
+
+from tests.tolerances import report_bad, tol
+from verify.__main__ import main as verify_main
+from verify.scenes import FIGURES, get, names, run, validate
+from verify.scenes._threads import single_blas_thread
+from verify.scenes.render import read_csv, render
+from verify.scenes.user import load, loads
+
+LAMBDA = 2 * math.pi
+
+
+@pytest.fixture(scope="module", autouse=True)
+def _one_blas_thread():
+    # as the CLI does: on a shared machine threaded BLAS makes the small factorisations 100x slower
+    with single_blas_thread():
+        yield
+
+
+# --------------------------------------------------------------------------- references
+def _P_periodic_mp(delta):
+    """P(Delta/L) on the periodic branch, L = N pi: findroot on 2(1 - E/K)(m) = delta, then Eq. (p-period-final)."""
+    t = mpmath.mpf(float(delta))
+    m = mpmath.findroot(lambda x: 2 * (1 - mpmath.ellipe(x) / mpmath.ellipk(x)) - t, t)
+    K = mpmath.ellipk(m)
+    return 4 * K**2 / mpmath.pi**2 + mpmath.pi**2 * (1 - 2 * m) / (4 * K**2)
+
+
+def _P_fold_mp(Delta, L):
+    """P at displacement Delta on the fold branch: findroot on 16 K E/L = Delta, then Eq. (pressure-fold)."""
+    D, Lm = mpmath.mpf(float(Delta)), mpmath.mpf(float(L))
+    # m in (0, 1): bracket away from the ends, the target is strictly inside
+    m = mpmath.findroot(lambda x: 16 * mpmath.ellipk(x) * mpmath.ellipe(x) / Lm - D,
+                        (mpmath.mpf("1e-30"), 1 - mpmath.mpf("1e-30")), solver="anderson")
+    return 2 - 16 * (2 - m) * mpmath.ellipk(m) ** 2 / Lm**2
+
+
+def _breather_amplitudes_mp(Delta):
+    """|h(0)| and |h(pi/k)| of the infinite sheet's exact fold by quadrature of h' = sin(phi) from -inf."""
+    q = mpmath.mpf(float(Delta)) / 8
+    k = mpmath.sqrt(1 - q**2)
+
+    def sphi(s):
+        return mpmath.sin(4 * mpmath.atan(q * mpmath.sin(k * s) / (k * mpmath.cosh(q * s))))
+
+    # phi ~ exp(-q|s|): start where it is below 10^-(dps + 5)
+    n = int((mpmath.mp.dps + 5) * mpmath.log(10) / q / (mpmath.pi / k)) + 1
+    nodes = [(j - n) * mpmath.pi / k for j in range(n + 1)]
+    h0 = mpmath.quad(sphi, nodes)
+    h1 = h0 + mpmath.quad(sphi, [0, mpmath.pi / k])
+    return abs(h0), abs(h1)
+
+
+def _check(curve, ref_fn, idx, what):
+    """The scene's own error estimate must bound |value - reference|/|reference| at the points ``idx``."""
+    x, y, err = curve["x"][idx], curve["y"][idx], curve["meta"]["error"]
+    assert err is not None and err > 0, f"{what}: no error estimate in the CSV"
+    want = np.array([float(ref_fn(v)) for v in x])
+    msg = report_bad({"x": x}, y, want, err, 0.0)
+    assert np.all(np.abs(y - want) <= err * np.abs(want)), f"{what} (model {curve['meta']['model']}):\n{msg}"
+
+
+# --------------------------------------------------------------------------- the built-in scenes
+_QUICK = {}
+
+
+def _quick(name, tmp_path_factory):
+    """Each built-in scene computed once (quick mode) and rendered; shared by the tests of this module."""
+    if name not in _QUICK:
+        res = run(get(name), quick=True)
+        out = tmp_path_factory.mktemp(name)
+        png, csv = render(res, out)
+        _QUICK[name] = (res, png, csv, read_csv(csv))
+    return _QUICK[name]
+
+
+def test_list(capsys):
+    assert verify_main(["scene", "--list"]) == 0
+    out = capsys.readouterr().out
+    for n in names():
+        assert n in out
+    # the paper's Figs. 2-10 are the built-in scenes
+    assert sorted(get(n).figure for n in names()) == [f"fig{j:02d}" for j in range(2, 11)]
+
+
+@pytest.mark.parametrize("name", ["fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10"])
+def test_builtin_renders(name, tmp_path_factory):
+    res, png, csv, parsed = _quick(name, tmp_path_factory)
+    with open(png, "rb") as fh:
+        assert fh.read(8) == b"\x89PNG\r\n\x1a\n"
+    assert png.stat().st_size > 20_000  # a drawn figure, not an empty canvas
+    assert parsed["header"]["scene"] == name
+    assert "budget" in parsed["header"]["elapsed_s"]
+    assert res.elapsed > 0
+    ids = [c.id for c in res.curves]
+    assert len(ids) == len(set(ids)) and ids
+    for cid, c in parsed["curves"].items():
+        meta = c["meta"]
+        assert meta["model"], f"{cid}: no model"
+        assert meta["error"] is None or (meta["error"] >= 0 and math.isfinite(meta["error"])), (cid, meta)
+        assert c["x"].size == meta["points"]
+        assert np.all(np.isfinite(c["x"])) and np.all(np.isfinite(c["y"])), cid
+    # the panels of the paper's version and of the corrected picture, where the audit found the figure wanting
+    keys = [p.key for p in res.panels]
+    if name in ("fig02", "fig04", "fig05", "fig08", "fig09"):
+        assert any(k.startswith("paper") for k in keys) and any(not k.startswith("paper") for k in keys), keys
+
+
+@pytest.mark.parametrize("name", ["fig02", "fig04", "fig09"])
+def test_odd_point_and_lopsided_branch_marked(name, tmp_path_factory):
+    res = _quick(name, tmp_path_factory)[0]
+    ids = [c.id for c in res.curves]
+    assert any(i.endswith("odd_point") for i in ids), ids
+    assert any("lopsided" in i for i in ids), ids
+    # the odd point comes before the even one (the toolkit's finding, here from the collocation)
+    odd = next(c for c in res.curves if c.id.endswith("odd_point"))
+    even = next(c for c in res.curves if c.id.endswith("even_point"))
+    assert odd.x[0] < even.x[0]
+
+
+def test_fig04_numbers(tmp_path_factory):
+    parsed = _quick("fig04", tmp_path_factory)[3]
+    L = 21 * math.pi  # L/lambda = 10.5
+    per = parsed["curves"]["paper_periodic"]
+    with mpmath.workdps(30):
+        _check(per, lambda dl: _P_periodic_mp(dl * LAMBDA / L), [1, len(per["x"]) // 3, len(per["x"]) // 2],
+               "Fig. 4 periodic P")
+        # the full problem on the periodic branch (fig4_data) against the exact load
+        num = parsed["curves"]["paper_numerics_periodic"]
+        _check(num, lambda dl: _P_periodic_mp(dl * LAMBDA / L), [0, len(num["x"]) // 2, -1], "Fig. 4 numerics")
+        # the multiple-scale fold branch: its float64 evaluation against mpmath (its *model* error is larger;
+        # the generated code's bounds, tests/tolerances.py: m(Delta) then P(m), kappa ~ 1 here)
+        fold = parsed["curves"]["paper_fold_ms"]
+        rt_m, _ = tol("fold m(Delta)", "fold", "generated")
+        rt_p, _ = tol("fold P", "fold", "generated")
+        idx = [1, len(fold["x"]) // 2, -1]
+        want = np.array([float(_P_fold_mp(v * LAMBDA, L)) for v in fold["x"][idx]])
+        # dP/dm is O(1/L^2) while m is O(1): the m error enters P damped; 4 (rt_m + rt_p) bounds both with kappa <= 2
+        bound = 4 * (rt_m + rt_p)
+        assert np.all(np.abs(fold["y"][idx] - want) <= bound * np.abs(want)), report_bad(
+            {"Delta/lambda": fold["x"][idx]}, fold["y"][idx], want, bound, 0.0)
+
+
+def test_fig07_infinite_sheet_amplitudes(tmp_path_factory):
+    parsed = _quick("fig07", tmp_path_factory)[3]
+    with mpmath.workdps(25):
+        for key, j in (("A0", 0), ("A1", 1)):
+            c = parsed["curves"][f"{key}_infinite"]
+            n = len(c["x"])
+            _check({**c, "y": c["y"] * LAMBDA}, lambda dl: _breather_amplitudes_mp(dl * LAMBDA)[j],
+                   [n // 4, n // 2, -1], f"Fig. 7 infinite sheet {key}")
+
+
+def test_fig10_against_findroot(tmp_path_factory):
+    from verify.claims.sec_appendix_b import certified_deltas
+
+    parsed = _quick("fig10", tmp_path_factory)[3]
+    for key in ("delta_Delta", "delta_P"):
+        c = parsed["curves"][key]
+        # the scene picks a cheap model at its tolerance (series or float64 roots), never the reference itself
+        assert "mpmath" not in c["meta"]["model"]
+        _check(c, lambda r: certified_deltas(float(r))[key], [0, len(c["x"]) // 2, -1], f"Fig. 10 {key}")
+
+
+@pytest.mark.slow
+def test_fig02_against_exact_and_shooting(tmp_path_factory):
+    """The collocation on the periodic branch against the exact load; its singular points against the shooting."""
+    from verify.scenes import _compute as C
+
+    res = _quick("fig02", tmp_path_factory)[0]
+    L = 7 * math.pi
+    with mpmath.workdps(30):
+        num = res.curve("P_periodic_numerics")
+        _check({"x": num.x, "y": num.y, "meta": {"error": num.error, "model": num.model}},
+               lambda dl: _P_periodic_mp(dl * LAMBDA / L), [1, len(num.x) // 2, -1], "Fig. 2 numerics")
+    shot = C.shooting_points(7)
+    for parity in ("odd", "even"):
+        c = res.curve(f"P_{parity}_point")
+        want = shot[parity][0] / LAMBDA
+        assert abs(c.x[0] - want) <= c.error * want, (parity, c.x[0], want, c.error)
+
+
+# --------------------------------------------------------------------------- validation
+_GOOD = {"figure": "fig04", "quantities": ["P"], "x_range": [0.0, 0.3], "L_over_lambda": 7.5, "tolerance": 1e-2}
+
+
+@pytest.mark.parametrize(
+    ("change", "field"),
+    [
+        ({"colour": "red"}, "unknown field"),
+        ({"L_over_lambda": 0}, "'L_over_lambda' must be > 0"),
+        ({"L_over_lambda": -3.5}, "'L_over_lambda' must be > 0"),
+        ({"L_over_lambda": 7.3}, "N an odd integer"),
+        ({"L_over_lambda": float("nan")}, "'L_over_lambda' must be finite"),
+        ({"tolerance": 0}, "'tolerance' must be > 0"),
+        ({"tolerance": -1e-3}, "'tolerance' must be > 0"),
+        ({"tolerance": 1e-14}, "'tolerance' must lie in"),
+        ({"tolerance": float("nan")}, "'tolerance' must be finite"),
+        ({"x_range": [0.0, 5.0]}, "'x_range' must satisfy"),
+        ({"x_range": [0.2, 0.1]}, "'x_range' must satisfy"),
+        ({"x_range": [0.0, float("inf")]}, "'x_range' must be finite"),
+        ({"x_range": [0.1]}, "'x_range' must be [lo, hi]"),
+        ({"quantities": ["h"]}, "'quantities' for fig04"),
+        ({"quantities": []}, "'quantities' must be a non-empty list"),
+        ({"figure": "fig11"}, "'figure' must be one of"),
+        ({"points": 3}, "'points' must be an integer in [10, 5000]"),
+        ({"points": True}, "'points' must be an integer"),
+        ({"numerics": "yes"}, "'numerics' must be true or false"),
+        ({"name": "../evil"}, "'name' must be"),
+        ({"snapshots": [0.1]}, "'snapshots' applies to the profile figures"),
+        ({"L": 3.0}, "either field 'L' or field 'L_over_lambda'"),
+        ({"budget_s": 0}, "'budget_s' must be > 0"),
+        ({"tolerance": "1e-3"}, "'tolerance' must be a number"),
+    ],
+)
+def test_validation_errors(change, field):
+    fields = dict(_GOOD, **change)
+    with pytest.raises(ValueError, match=field.replace("[", r"\[").replace("]", r"\]").replace("(", r"\(")):
+        validate(fields, where="my.toml")
+
+
+def test_validation_missing_and_L_in_units():
+    with pytest.raises(ValueError, match=r"missing required field\(s\) \['tolerance'\]"):
+        validate({k: v for k, v in _GOOD.items() if k != "tolerance"})
+    # L in units of lambda/(2 pi): L = 15 pi is L/lambda = 7.5
+    s = validate({k: v for k, v in _GOOD.items() if k != "L_over_lambda"} | {"L": 15 * math.pi})
+    assert s.L_over_lambda == (7.5,)
+    with pytest.raises(ValueError, match="takes no field 'L_over_lambda'"):
+        validate({"figure": "fig10", "quantities": ["delta_P"], "x_range": [2, 10], "tolerance": 1e-6,
+                  "L_over_lambda": 3.5})
+    with pytest.raises(ValueError, match="'snapshots' takes 1 to 8 distinct"):
+        validate({"figure": "fig02", "quantities": ["h"], "x_range": [0, 0.3], "tolerance": 1e-6,
+                  "L_over_lambda": 3.5, "snapshots": [0.5]})
+
+
+def test_every_builtin_is_valid_and_within_its_figure():
+    for n in names():
+        s = get(n)
+        spec = FIGURES[s.figure]
+        assert spec.tolerance_floor <= s.tolerance <= 0.1
+        assert set(s.quantities) <= set(spec.quantities)
+
+
+def test_files_never_evaluated(tmp_path):
+    # a TOML string that would do something if evaluated is only ever a string: rejected as a bad value
+    p = tmp_path / "x.toml"
+    p.write_text('figure = "fig04"\nquantities = ["__import__(\'os\').system(\'echo hi\')"]\n'
+                 'x_range = [0.0, 0.3]\nL_over_lambda = 7.5\ntolerance = 1e-2\n')
+    with pytest.raises(ValueError, match="'quantities' for fig04"):
+        load(p)
+    with pytest.raises(ValueError, match="non-finite number NaN"):
+        loads('{"figure": "fig04", "quantities": ["P"], "x_range": [0, 0.3], "L_over_lambda": 7.5, '
+              '"tolerance": NaN}', "json")
+    with pytest.raises(ValueError, match="not valid TOML"):
+        loads("figure = ", "toml")
+    q = tmp_path / "x.yaml"
+    q.write_text("figure: fig04\n")
+    with pytest.raises(ValueError, match=r"must end in .toml or .json"):
+        load(q)
+
+
+# --------------------------------------------------------------------------- a user's scene, end to end
+def test_user_scene_toml_end_to_end(tmp_path, capsys):
+    f = tmp_path / "my_scene.toml"
+    f.write_text(
+        "# a sheet the paper does not draw: L/lambda = 7.5, no full-problem numerics\n"
+        'figure = "fig04"\n'
+        'quantities = ["P"]\n'
+        "x_range = [0.0, 0.3]\n"
+        "L_over_lambda = 7.5\n"
+        "tolerance = 1e-2\n"
+        "numerics = false\n"
+        "points = 60\n"
+        'title = "my scene"\n'
+    )
+    out = tmp_path / "out"
+    assert verify_main(["scene", "--file", str(f), "--out", str(out), "--quiet"]) == 0
+    printed = capsys.readouterr().out
+    assert "scene my_scene:" in printed and "budget" in printed
+    parsed = read_csv(out / "my_scene.csv")
+    assert (out / "my_scene.png").stat().st_size > 20_000
+    assert parsed["header"]["title"] == "my scene"
+    per = parsed["curves"]["corrected_periodic"]
+    # at tolerance 1e-2 the leading-order fold branch suffices (L/lambda = 7.5: onset error ~2e-3)
+    assert "corrected_fold_ms" in parsed["curves"]
+    assert "dispatch" in per["meta"]["model"]
+    L = 15 * math.pi
+    with mpmath.workdps(30):
+        _check(per, lambda dl: _P_periodic_mp(dl * LAMBDA / L), [1, len(per["x"]) // 2, -1], "user scene P")
+
+
+def test_user_scene_json_end_to_end(tmp_path):
+    f = tmp_path / "amps.json"
+    f.write_text(json.dumps({"figure": "fig06", "quantities": ["A"], "x_range": [0.0, 0.05],
+                             "L_over_lambda": [5.5, 9.5], "tolerance": 2e-2, "points": 30}))
+    out = tmp_path / "o"
+    assert verify_main(["scene", "--file", str(f), "--out", str(out), "--quiet"]) == 0
+    parsed = read_csv(out / "amps.csv")
+    assert {"A_periodic_5.5", "A_periodic_9.5", "A0_fold_9.5", "A_odd_5.5"} <= set(parsed["curves"])
+
+
+def test_cli_bad_input(tmp_path, capsys):
+    f = tmp_path / "bad.toml"
+    f.write_text('figure = "fig04"\nquantities = ["P"]\nx_range = [0.0, 0.3]\nL_over_lambda = -2\ntolerance = 1e-2\n')
+    assert verify_main(["scene", "--file", str(f)]) == 2
+    err = capsys.readouterr().err
+    assert "bad.toml" in err and "'L_over_lambda' must be > 0" in err
+    assert verify_main(["scene", "fig99"]) == 2
+    assert "must be one of" in capsys.readouterr().err
+    assert verify_main(["scene"]) == 2
+
+
+def test_tolerance_below_the_cheap_model_needs_numerics():
+    s = validate(dict(_GOOD, tolerance=1e-6, numerics=False))
+    with pytest.raises(ValueError, match="set numerics = true"):
+        run(s)
