@@ -151,6 +151,20 @@ def test_fig5_incommensurate_against_full_space_continuation():
     assert np.allclose(got, want, rtol=rtol, atol=0), (got, want)
 
 
+def test_fig5_incommensurate_against_the_exact_singular_points():
+    # a second, independent route: the exact periodic state linearised at mpmath precision
+    # (verify.references.singular: Taylor integration over one period, Floquet powers), L/lambda = 6.2 (n = 12)
+    from verify.references.singular import singular_points
+
+    Lol = 6.2
+    d = F.fig5_data([Lol], progress=False)
+    exact = singular_points(Lol, 0.05, first_only=True)
+    rtol, _ = tol("Delta_singular", "collocation")
+    for key, env in (("even_Delta_over_lambda", "even"), ("odd_Delta_over_lambda", "odd")):
+        want = float(exact.first(env).Delta_over_L) * Lol
+        assert abs(d[key][0] - want) <= rtol * want, report_bad({"L/lambda": Lol, "point": env}, d[key][0], want, rtol, 0)
+
+
 def test_long_sheet_accuracy_row():
     rows = F.long_sheet_accuracy(50.0, fractions=(0.5,), configurations=((1.0, 24),))
     assert len(rows) == 1

@@ -754,9 +754,9 @@ def _fig05(scene, quick=False, progress=False):
         if ok.any():
             b.notes.append("Incommensurate sheets (triangles): the even point differs from lambda^2/L by "
                            + ", ".join(f"{100 * v:+.0f}% (L/lambda = {x:g})" for x, v in zip(Lol[~isc][ok], rel[ok]))
-                           + " (fig5_data, on the periodic branch of the mode n that minimises P at onset; not "
-                             "cross-checked by a second route here); the paper reports a negligible discrepancy "
-                             "for L >~ 2 lambda.")
+                           + " (fig5_data, on the periodic branch of the mode n that minimises P at onset; the exact "
+                             "singular points of verify.references.singular agree, tests/test_bvp_figures.py); the "
+                             "paper reports a negligible discrepancy for L >~ 2 lambda.")
     if check:
         b.notes.append("Check: " + check + ".")
     b.notes.append("The rectangle of the experimental thresholds (Pocivavsek et al. 2008) is not drawn: the data "
