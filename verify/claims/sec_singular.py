@@ -104,3 +104,55 @@ def _appB_rates(ctx, paper):
                                 f"{AUDIT_N[-2] / 2:g}..{AUDIT_N[-1] / 2:g}", ev)
     return Outcome("wrong", f"local exponents {last_D:.4f} and {last_P:.4f}", ev,
                    corrected=f"Delta_F and P_F converge as L^-{last_D:.2f} and L^-{last_P:.2f}")
+
+
+def paper_appB_deltas_measure_error():
+    """Appendix B: "delta_Delta and delta_P are thus a measure of the error introduced" — read as the leading
+    coefficients of the relative errors of Delta_F and P_F in (lambda/L)^2 and (lambda/L)^4, which Eq.
+    (deltaDP-asymp) gives as 3/4 and 3/4."""
+    return {"e_Delta_coeff": 0.75, "e_P_coeff": 0.75}
+
+
+def corrected_appB_deltas_measure_error():
+    """Corrected: the relative errors against the exact symmetric-fold point are -(1/8)(lambda/L)^2 and
+    +(7/8)(lambda/L)^4 (the rates of delta_Delta, delta_P, but not their coefficients)."""
+    return {"e_Delta_coeff": -0.125, "e_P_coeff": 0.875}
+
+
+def _error_coefficients(Ns=AUDIT_N[-2:]):
+    """Leading coefficients of e_Delta/y^2 and e_P/y^4, Richardson-extrapolated in y^2 from two lengths."""
+    a, b = Ns
+    ya, yb = 2.0 / a, 2.0 / b  # y = lambda/L for L = N pi
+    ea, eb = relative_errors(a), relative_errors(b)
+    out = {}
+    for key, p in (("e_Delta", 2), ("e_P", 4)):
+        ca, cb = float(ea[key]) / ya**p, float(eb[key]) / yb**p
+        # c(y) = c0 + c1 y^2 + ...: eliminate c1
+        out[key + "_coeff"] = (cb * ya**2 - ca * yb**2) / (ya**2 - yb**2)
+        out[key + "_raw"] = {f"N={a}": ca, f"N={b}": cb}
+    return out
+
+
+@claim("text:appB-deltas-measure-error", SEC,
+       "delta_Delta and delta_P (Eq. deltaDP-asymp: 3 lambda^2/(4 L^2), 3 lambda^4/(4 L^4)) are a measure of the "
+       "error of Delta_F and P_F", kind="text", paper=paper_appB_deltas_measure_error,
+       corrected=corrected_appB_deltas_measure_error, mutation=scale(0.25, at="e_P_coeff"))
+def _appB_deltas(ctx, paper):
+    c = _error_coefficients()
+    # the extrapolated coefficients carry an O(y^4) ~ 6e-6 remainder at N = 33, 41: 2 % separates 7/8 from 3/4
+    # (and -1/8 from 3/4) by far while no rounding of a printed coefficient can miss it
+    match = {k: abs(c[k] - paper[k]) <= 0.02 * abs(paper[k]) for k in ("e_Delta_coeff", "e_P_coeff")}
+    ev = {"route": "relative errors of Eqs. (Deltacc), (Pcc) against the exact symmetric-fold singular point "
+                   "(text:appB-rates), divided by (lambda/L)^2 and (lambda/L)^4 and extrapolated in (lambda/L)^2 "
+                   f"from N = {AUDIT_N[-2]}, {AUDIT_N[-1]}",
+          "derived": {k: c[k] for k in ("e_Delta_coeff", "e_P_coeff")},
+          "raw": {k: c[k] for k in ("e_Delta_raw", "e_P_raw")}, "paper": paper, "match": match,
+          "reading": "delta_Delta, delta_P are distances of (Delta_F, P_F) from the periodic branch; they share the "
+                     "errors' rates (text:appB-rates) but not their size or sign"}
+    derived = f"e_Delta = {c['e_Delta_coeff']:+.6f} (lambda/L)^2, e_P = {c['e_P_coeff']:+.6f} (lambda/L)^4"
+    if all(match.values()):
+        return Outcome("holds", derived, ev)
+    return Outcome("holds-with-correction", derived, ev,
+                   corrected="delta_Delta and delta_P measure the rates of convergence (L^-2, L^-4) but not the errors: "
+                             f"the relative errors are {c['e_Delta_coeff']:+.4f} (lambda/L)^2 (not +3/4: six times "
+                             f"smaller and of the opposite sign) and {c['e_P_coeff']:+.4f} (lambda/L)^4 (not 3/4)")
