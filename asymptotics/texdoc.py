@@ -49,14 +49,13 @@ Statuses: ``agrees`` (the paper's equation holds as printed), ``extended``
 ``corrected`` (the derivation differs from the print: a finding) and
 ``new`` (not in the paper).
 
-Two small derivations live here rather than in a section module, because
-the results they print had no symbolic home on this side:
-:func:`envelope_modes`, the stability of the uniform wrinkle envelope to
-both envelope parities from the engine's G_1 (the audit derives the same
-thresholds in ``verify.claims.sec_stability``, which this side must not
-import; ``tests/test_texdoc.py`` checks that the two agree), and
-:func:`critical_point_on_branch`, the next-order critical point put on the
-exact periodic branch.
+Two results printed here are derived in :mod:`asymptotics.landau`:
+:func:`~asymptotics.landau.envelope_modes`, the stability of the uniform
+wrinkle envelope to both envelope parities from the engine's G_1 (the audit
+reaches the same thresholds by the closed form in
+``verify.claims.sec_stability``; ``tests/test_texdoc.py`` checks that the
+two agree), and :func:`~asymptotics.landau.critical_point_on_branch`, the
+next-order critical point put on the exact periodic branch.
 """
 
 from __future__ import annotations
@@ -67,7 +66,6 @@ import shutil
 import subprocess
 import sys
 from dataclasses import dataclass, field
-from functools import lru_cache
 from pathlib import Path
 
 import sympy as sp
@@ -78,6 +76,7 @@ from tqdm import tqdm
 from . import model
 from ._validate import check_positive_int
 from .codegen import _write_atomic
+from .landau import critical_point_on_branch, envelope_modes  # noqa: F401  (re-exported)
 
 __all__ = [
     "OUT_DIR",
@@ -385,101 +384,6 @@ def _render_equation(eq: Equation) -> str:
         f"\\end{{equation}}\n"
         f"\\wfsrc{{{eq.status}}}{{{eq.code}}}{{{eq.test}}}{note}\n"
     )
-
-
-# =========================================================================== a derivation: envelope parity
-@lru_cache(maxsize=None)
-def envelope_modes(n_max: int = 2) -> dict:
-    r"""Stability of the uniform wrinkle envelope to the hinged Neumann modes, from the engine's G_1.
-
-    The envelope H = H_W + d cos(n pi (S + tau/2)/tau) meets Eq. (bcH),
-    H'(+-tau/2) = 0, for every n; n odd is odd about the centre (lopsided),
-    n even is even.  The second variation of int G_1 dS in d, per unit
-    norm of the mode, is a linear function lambda_n of (n pi/tau)^2; it
-    vanishes at tau_n.  With the wrinkle's Delta/L = eps^2 H_W^2/4
-    (:func:`asymptotics.fold.delta_density`) and eps = tau/L, the
-    displacement at tau_n is Delta_n.
-
-    Parameters
-    ----------
-    n_max : int
-        Highest mode number, at least 2 (the first even mode).
-
-    Returns
-    -------
-    dict
-        ``{"tau": tau_symbol, "H_W": ..., "modes": {n: {"mode", "parity", "lambda", "tau_n",
-        "Delta_n", "dDelta"}}, "Delta_F": ..., "ratio": Delta_1/Delta_F}`` where ``dDelta``
-        is the first-order change of int H^2 dS (0 for the odd modes: admissible at fixed Delta).
-
-    Examples
-    --------
-    >>> from asymptotics.texdoc import envelope_modes
-    >>> envelope_modes()["ratio"]
-    1/4
-    """
-    n_max = check_positive_int("n_max", n_max)
-    if n_max < 2:
-        raise ValueError(f"n_max must be an integer >= 2 (the first even mode), got {n_max}")
-    from . import fold, multiscale
-
-    lo = multiscale.leading_order()
-    S = multiscale.S
-    (H,) = [f for f in lo.G1.atoms(AppliedUndef)]
-    HW = lo.constant_solutions[-1]
-    tau = sp.Symbol("tau", positive=True)
-    d = sp.Symbol("d", real=True)
-    Lsym = model.L
-    lead = fold.delta_density(2)[2].subs(fold._jet_symbols()[0], HW)  # Delta/L over eps^2
-    x = sp.Symbol("x", real=True)
-
-    def over_sheet(f):
-        # int_{-tau/2}^{tau/2} f dS with S = tau x - tau/2: integrands in cos(n pi x), fast for SymPy
-        return sp.integrate(sp.expand(f.subs(S, tau * x - tau / 2)) * tau, (x, 0, 1))
-
-    out = {}
-    for n in range(1, n_max + 1):
-        mode = sp.cos(n * sp.pi * (S + tau / 2) / tau)
-        if any(sp.simplify(mode.diff(S).subs(S, e)) != 0 for e in (tau / 2, -tau / 2)):
-            raise ArithmeticError(f"mode {n} does not meet Eq. (bcH)")
-        odd = sp.simplify(mode.subs(S, -S) + mode) == 0
-        dens = lo.G1.subs(H, HW + d * mode).doit()
-        second = over_sheet(sp.expand(sp.diff(dens, d, 2).subs(d, 0) / 2))
-        lam = sp.simplify(second / over_sheet(mode**2))
-        roots = [r for r in sp.solve(sp.Eq(lam, 0), tau) if r.is_positive]
-        if len(roots) != 1:
-            raise ArithmeticError(f"mode {n}: no unique threshold {roots}")
-        tn = sp.simplify(roots[0])
-        out[n] = {
-            "mode": mode,
-            "parity": "odd" if odd else "even",
-            "lambda": lam,
-            "tau_n": tn,
-            "Delta_n": sp.simplify(Lsym * lead * (tn / Lsym) ** 2),
-            "dDelta": sp.simplify(over_sheet(2 * HW * mode)),
-        }
-    DF = fold.derive().Delta_F
-    return {"tau": tau, "H_W": HW, "modes": out, "Delta_F": DF, "ratio": sp.simplify(out[1]["Delta_n"] / DF)}
-
-
-@lru_cache(maxsize=None)
-def critical_point_on_branch() -> sp.Expr:
-    r"""P of the exact periodic branch at the next-order Delta_F, minus the next-order P_F, through L^-4.
-
-    The periodic branch (L = N pi) as a series in delta = Delta/L
-    (:func:`asymptotics.periodic.series_in_delta`, through delta^3) at Delta = Delta_F of
-    :func:`asymptotics.multiscale.next_order` (known through L^-3, so delta
-    through L^-4), expanded at L -> oo and truncated after L^-4.  Zero
-    means the next-order critical point lies on the exact branch to that
-    order (Appendix B's delta_P measures the mismatch at leading order).
-    """
-    from . import multiscale as MS
-    from . import periodic as PB
-
-    no = MS.next_order()
-    L = model.L
-    P = PB.series_in_delta(3)["P"].subs(PB.delta_ratio, no.Delta_F / L)
-    return sp.expand(sp.series(P - no.P_F, L, sp.oo, 5).removeO())
 
 
 # =========================================================================== the fragments
@@ -1045,7 +949,6 @@ def _appendix_b():
 def _corrections():
     from . import fold as FO
     from . import multiscale as MS
-    from . import periodic as PB
 
     no = MS.next_order()
     L = model.L
@@ -1072,19 +975,19 @@ def _corrections():
         Equation("Deltacc-next", no.Delta_F, Tex(r"\Delta_F"), "Deltacc", "extended", "asymptotics.multiscale:next_order",
                  "tests/test_multiscale.py::test_next_order_structure_pinned", "", sp.O(L**-5, (L, sp.oo))),
         Equation("critical-on-branch", critical_point_on_branch(), Tex(r"P_{\rm periodic}(\Delta_F) - P_F"), None, "new",
-                 "asymptotics.texdoc:critical_point_on_branch", T + "test_next_order_critical_point_on_the_periodic_branch",
+                 "asymptotics.landau:critical_point_on_branch", T + "test_next_order_critical_point_on_the_periodic_branch",
                  "the exact periodic branch, Eq.~\\eqref{wf:pressure-wrinkle}, passes through the next-order critical "
                  "point: the mismatch $\\delta_P$ of Appendix~B starts two orders later.", sp.O(L**-6, (L, sp.oo))),
         "\\paragraph{Wrinkles are unstable from $%s$.} Allowing envelopes of both parities, the second " % tex(
             env["ratio"] * sp.Symbol("Delta_F")) +
         "variation of $\\int G_1\\,dS$ about $H_W$ on the hinged modes $\\cos(n\\pi(S + \\tau/2)/\\tau)$:",
         *[Equation(f"odd-lambda-{n}", env["modes"][n]["lambda"], Tex(r"\lambda_{%d}(\tau)" % n), None, "new",
-                   "asymptotics.texdoc:envelope_modes", T + "test_envelope_modes_match_the_stability_claim",
+                   "asymptotics.landau:envelope_modes", T + "test_envelope_modes_match_the_stability_claim",
                    f"mode $n = {n}$, {env['modes'][n]['parity']}.") for n in (1, 2)],
         *[Equation(f"odd-tau-{n}", env["modes"][n]["tau_n"], Tex(r"\tau_{%d}" % n), None, "new",
-                   "asymptotics.texdoc:envelope_modes", T + "test_envelope_modes_match_the_stability_claim",
+                   "asymptotics.landau:envelope_modes", T + "test_envelope_modes_match_the_stability_claim",
                    "" if n == 1 else "the even mode at $\\tau_F$, the paper's threshold.") for n in (1, 2)],
-        Equation("odd-ratio", env["ratio"], Tex(r"\Delta_1/\Delta_F"), None, "new", "asymptotics.texdoc:envelope_modes",
+        Equation("odd-ratio", env["ratio"], Tex(r"\Delta_1/\Delta_F"), None, "new", "asymptotics.landau:envelope_modes",
                  T + "test_envelope_modes_match_the_stability_claim",
                  "the lopsided mode leaves $\\Delta$ unchanged to first order ($\\int H_W\\,\\delta H\\,dS = %s$), so the "
                  "uniform wrinkle is unstable at fixed load and at fixed displacement beyond $\\Delta_1$, before the even "

@@ -45,6 +45,15 @@ class Context:
             return None
         return plt
 
+    def save_figure(self, fig, name: str) -> str:
+        """Lay out, save into ``plot_dir`` (110 dpi) and close a figure; returns ``name`` for the evidence."""
+        import matplotlib.pyplot as plt
+
+        fig.tight_layout()
+        fig.savefig(self.plot_dir / name, dpi=110)
+        plt.close(fig)
+        return name
+
     @cached_property
     def model(self):
         from asymptotics.model import derive

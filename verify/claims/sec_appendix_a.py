@@ -804,10 +804,7 @@ def _plot_fig08(ctx, name="fig08_boundary_height.png"):
     ax.set_ylabel(r"$|h(\pm L/2)/h(0)|$")
     ax.set_title("exact symmetric solution, fold branch")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(ctx.plot_dir / name, dpi=110)
-    plt.close(fig)
-    return name
+    return ctx.save_figure(fig, name)
 
 
 @claim("fig08", SEC, "h(+-L/2)/h(0) of the symmetric exact solution against Delta/lambda; dots at Delta_F/lambda", kind="caption",

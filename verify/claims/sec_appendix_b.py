@@ -346,11 +346,7 @@ def _plot_fig10(ctx, table, name="fig10_deltas.png"):
     ax.set_ylabel(r"$\delta$")
     ax.set_title("Appendix B, Fig. 10")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    path = ctx.plot_dir / name
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return name
+    return ctx.save_figure(fig, name)
 
 
 @claim("fig10", SEC, "delta_Delta and delta_P against L/lambda (numerical, from Eqs. def-delta) agree well with Eq. (deltaDP-asymp) "

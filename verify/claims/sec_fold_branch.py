@@ -1268,7 +1268,4 @@ def _plot_fig4(ctx, name="fold_P_Delta_L10.5.png"):
     ax.set_ylabel("P")
     ax.set_title(r"$L/\lambda = 10.5$")
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(ctx.plot_dir / name, dpi=110)
-    plt.close(fig)
-    return name
+    return ctx.save_figure(fig, name)

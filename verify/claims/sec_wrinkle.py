@@ -637,8 +637,4 @@ def _plot_branch(ctx, name="periodic_P_Delta.png"):
     ax.set_ylabel("P")
     ax.set_title(r"periodic branch, $L/\lambda = 3.5$")
     ax.legend(fontsize=8)
-    fig.tight_layout()
-    path = ctx.plot_dir / name
-    fig.savefig(path, dpi=110)
-    plt.close(fig)
-    return name
+    return ctx.save_figure(fig, name)
