@@ -25,7 +25,7 @@ import pytest
 from tests.tolerances import report_bad, tol
 from verify.__main__ import main as verify_main
 from verify.scenes import FIGURES, get, names, run, validate
-from verify.scenes._threads import single_blas_thread
+from verify._blas import single_blas_thread
 from verify.scenes.render import read_csv, render
 from verify.scenes.user import load, loads
 

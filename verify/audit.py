@@ -20,6 +20,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
+from ._blas import single_blas_thread
 from .claims import ERRATA_VERDICTS, REGISTRY
 from .claims.context import Context
 
@@ -146,7 +147,8 @@ def main(args) -> int:
     plot_dir = None if args.json or args.no_plots else outdir
     if plot_dir is not None:
         plot_dir.mkdir(parents=True, exist_ok=True)
-    results = run_checks(claims, Context(plot_dir=plot_dir), progress=not args.quiet)
+    with single_blas_thread():  # the boundary-value checks factor many small matrices
+        results = run_checks(claims, Context(plot_dir=plot_dir), progress=not args.quiet)
     data = to_json(results)
     if args.json:
         json.dump(data, sys.stdout, indent=1)

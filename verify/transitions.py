@@ -203,8 +203,11 @@ def add_parser(subparsers):
 
 def main(args) -> int:
     """Run the subcommand; 0 on success."""
-    res = transitions(args.L_over_lambda, getattr(args, "Delta_over_L_max", None),
-                      n_branches=getattr(args, "branches", 2), branch_steps=getattr(args, "branch_steps", 30))
+    from ._blas import single_blas_thread
+
+    with single_blas_thread():  # the branch following factors many small matrices
+        res = transitions(args.L_over_lambda, getattr(args, "Delta_over_L_max", None),
+                          n_branches=getattr(args, "branches", 2), branch_steps=getattr(args, "branch_steps", 30))
     if args.json:
         print(json.dumps(res, indent=2))
         return 0

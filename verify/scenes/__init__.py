@@ -389,7 +389,7 @@ def run(scene: Scene, *, quick: bool = False, progress: bool = False) -> Result:
     """
     import time
 
-    from ._threads import single_blas_thread
+    from .._blas import single_blas_thread
 
     _load()
     with single_blas_thread():

@@ -1,7 +1,7 @@
-"""Run the scenes' linear algebra with one BLAS thread.
+"""Run the boundary-value solver's linear algebra with one BLAS thread.
 
-The scenes factor many small matrices (collocation Jacobians of 250-1200
-unknowns).  On a shared two-core machine a multithreaded OpenBLAS makes
+The solver factors many small dense matrices (collocation Jacobians of
+100-1700 unknowns), in the audit, the scenes and the transitions command.  On a shared two-core machine a multithreaded OpenBLAS makes
 these far slower, not faster: measured on this machine at load average 5.6,
 LU of a 256 x 256 matrix took 0.25 s with the default threads and 1.3 ms with
 one (760 x 760: 0.41 s against 22 ms).  :func:`single_blas_thread` sets the
@@ -49,7 +49,7 @@ def _openblas_handles():
 @contextmanager
 def single_blas_thread():
     """Context manager: one BLAS thread inside, the previous counts restored on exit (no-op if none found)."""
-    if os.environ.get("WF_SCENES_BLAS_THREADS") == "default":  # an escape hatch for machines of one's own
+    if os.environ.get("WF_BLAS_THREADS") == "default":  # an escape hatch for machines of one's own
         yield
         return
     try:
