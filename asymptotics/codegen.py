@@ -60,6 +60,7 @@ from .rewrites import (
     periodic_series_in_delta,
     to_carlson,
     to_complement,
+    to_quarter_periods,
     two_minus_P_periodic,
 )
 
@@ -533,11 +534,13 @@ def _full_expr(spec):
 
 def _kernel_lines(spec, printer, backend, have_m):
     """Assignments (hoisted special calls, then the lets) and the returned expression's code."""
+    # float64: Jacobi functions of t K(m) get their argument in units of K (exact reduction)
+    expr = to_quarter_periods(spec.expr, spec.lets) if backend == "f64" else spec.expr
     if not spec.lets:
-        assigns, reduced = _hoist_special(spec.expr, printer, backend, have_m)
+        assigns, reduced = _hoist_special(expr, printer, backend, have_m)
         return assigns, printer.doprint(reduced)
     # hoist the calls of the lets and of expr together (K appears in both), then assign the lets
-    pack = sp.Tuple(*[v for _, v in spec.lets], spec.expr)
+    pack = sp.Tuple(*[v for _, v in spec.lets], expr)
     names = [sym for sym, _ in spec.lets]
     if any(f.has(*names) and (pack.count(f) > 1 or isinstance(f, E)) for f in pack.atoms(sp.Function)):
         raise NotImplementedError(f"{spec.name}: a hoisted call would depend on a let")
@@ -596,6 +599,8 @@ def _render_f64(spec, printer):
     kern = ["", "", f"def {kname}({', '.join(kargs)}):",
             f'    """Kernel of :func:`{spec.name}` on validated float64 arrays (no checks)."""']
     if spec.expr is not None:
+        # an accurate m for the Jacobi kernels: the argument m, or k**2 beside m1 = (1 - k)(1 + k)
+        printer.jacobi_m_code = "m" if "m" in kargs else ("k**2" if spec.param == "k" else None)
         assigns, code = _kernel_lines(spec, printer, "f64", have_m="m" in kargs)
         if spec.param == "k" and any("m1" in x for x in assigns + [code]):
             kern.append("    " + _PARAM_PRE[("k", "f64")])

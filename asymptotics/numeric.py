@@ -178,6 +178,7 @@ __all__ = [
     "EXTENDED_PRECISION",
     "ellipe_kernel",
     "ellipj_kernel",
+    "jacobi_quarter_kernel",
 ]
 
 _LD = np.longdouble
@@ -340,6 +341,117 @@ def ellipj_kernel(u, m1):
     """
     q = np.asarray(m1, dtype=_F64).astype(_LD)
     return _jacobi(np.asarray(u, dtype=_F64), _LD(1) - q, q)
+
+
+def _landen64(m1, m):
+    """Float64 descending-Landen moduli ``(k_n, 1 - k_n)``, ``n = 1..N``, from the AGM of ``(1, sqrt(m1))``.
+
+    ``c_{n+1} = c_n^2 / (4 a_{n+1})`` with ``c_0^2 = m`` (no subtraction
+    ``a_n - b_n``), ``k_n = c_n / a_n`` and ``1 - k_n = b_{n-1} / a_n``.  Stops
+    at the first level with every ``k_N <= 1e-9``: the bottom level's Jacobi
+    functions are then ``sin, cos, 1`` to ``k_N^2/4 < 2.5e-19``.  ``c`` below
+    1e-200 is flushed to zero (an element that converged long ago would
+    otherwise square itself into subnormals).
+    """
+    a = np.ones_like(m1)
+    b = np.sqrt(m1)
+    csq = m
+    ks, omks = [], []
+    for _ in range(_MAX_STEPS):
+        a_next = 0.5 * (a + b)
+        c = csq / (4.0 * a_next)
+        c = np.where(c < 1e-200, 0.0, c)
+        k = c / a_next
+        ks.append(k)
+        omks.append(b / a_next)
+        b = np.sqrt(a * b)
+        a = a_next
+        csq = c * c
+        if not np.any(k > 1e-9):
+            break
+    return ks, omks
+
+
+def jacobi_quarter_kernel(t, m1, m=None):
+    r"""sn, cn, dn of ``u = t K(m)``: the argument in units of the quarter period, float64, no validation.
+
+    The kernel of the generated profiles, whose Jacobi arguments are exact
+    multiples of ``K`` (``q s + eps K = K (2 n s/L + eps)`` on the periodic
+    branch, ``2 s K/L`` on the fold): reducing ``t`` instead of ``u`` makes
+    the reduction exact (``fmod(|t|, 4)`` and the reflections ``2 - r``,
+    ``1 - r`` are exact by Sterbenz' lemma), whatever the number of periods,
+    and ``K`` never enters the argument.  Then, as in :func:`ellipj`
+    (step 3 there), the descending Landen ascent from the bottom argument
+    ``z_N = x a_N K = x pi/2`` (``x in [0, 1/2]``), with the
+    quarter-period relations for the other half of ``[0, K]`` so that tiny
+    cn, dn keep their relative accuracy; all in float64, with one change
+    that makes float64 enough: the numerator of ``dn`` at each level is
+    ``1 - k s^2`` where ``s^2 < 1/2`` and ``(1 - k) + k c^2`` otherwise, so
+    that ``c`` never stands in for ``sqrt(1 - s^2)`` where it is close to 1
+    (the absolute rounding of ``c ~ 1`` is what the long-double ascent of
+    :func:`ellipj` was needed for).
+
+    Parameters
+    ----------
+    t : array_like
+        Finite float64, the argument over ``K``.
+    m1 : array_like
+        Complementary parameter in ``(0, 1]`` (validated by the caller).
+    m : array_like, optional
+        The parameter ``1 - m1`` when the caller has it with full relative
+        accuracy (small m); by default ``1 - m1``, whose absolute error
+        ``eps/2`` moves sn, cn, dn by at most ``eps |u| / 8``.
+
+    Returns
+    -------
+    (sn, cn, dn) : tuple of ndarray
+
+    Notes
+    -----
+    Accuracy (measured against mpmath at 40 digits plus the bits of ``m1``,
+    3000 random points, ``|t| <= 50``, ``m1 = 10^-j``, ``j in [0, 300]``;
+    ``tests/test_numeric_properties.py``): relative error <= 3.1 eps for small
+    or moderate m; near ``m = 1`` it grows like ``K`` (worst 2.3 eps (1 + K)
+    for ``m1 >= 1e-16``, 5.5 eps (1 + K) down to ``m1 = 1e-300``), because
+    there cn, dn ~ sech(x K) and each Landen level with ``k_n ~ 1`` roughly
+    triples the relative error of ``c`` from the levels below (``d ~ c^2``):
+    the float64 roundings are amplified like an error in the argument, whose
+    condition number ``|u tanh u|`` is of the same order (an error ``eps/2``
+    in ``t`` alone costs as much).  The long-double :func:`ellipj` stays the
+    general-purpose function (cn, dn relative to 1e-16 for any ``m1``);
+    this kernel serves the profiles, whose error is absolute per unit
+    amplitude.  Cost: one AGM on ``m1`` (free
+    when ``m1`` is a scalar) and about 15 float64 array operations per Landen
+    level (4 levels at ``m1 = 1/2``, 7 at ``m1 = 1e-15``), against SciPy's
+    ``ellipj``, which runs its AGM and an ``arcsin`` per level for every
+    element.
+    """
+    t = np.asarray(t, dtype=_F64)
+    m1 = np.asarray(m1, dtype=_F64)
+    m = 1.0 - m1 if m is None else np.asarray(m, dtype=_F64)
+    neg = np.signbit(t)
+    r = np.fmod(np.abs(t), 4.0)
+    half = r >= 2.0
+    r = np.where(half, r - 2.0, r)
+    refl = r > 1.0
+    r = np.where(refl, 2.0 - r, r)
+    quarter = r > 0.5
+    z = np.where(quarter, 1.0 - r, r) * (np.pi / 2)
+    s, c = np.sin(z), np.cos(z)
+    d = np.ones(np.broadcast_shapes(s.shape, m1.shape))
+    ks, omks = _landen64(m1, m)
+    for k, omk in zip(reversed(ks), reversed(omks)):
+        ss = s * s
+        den = 1.0 + k * ss
+        num = np.where(ss < 0.5, 1.0 - k * ss, omk + k * (c * c))
+        s, c, d = (1.0 + k) * s / den, c * d / den, num / den
+    kp = np.sqrt(m1)
+    sn = np.where(quarter, c / d, s)
+    cn = np.where(quarter, kp * s / d, c)
+    dn = np.where(quarter, kp / d, d)
+    sn = np.where(neg ^ half, -sn, sn)
+    cn = np.where(half ^ refl, -cn, cn)
+    return _out(sn), _out(cn), _out(dn)
 
 
 def _sech(u):

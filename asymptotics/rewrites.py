@@ -26,6 +26,12 @@ The rewrites (each has an exact inverse, tested by rewriting back):
 * K, E and the Jacobi functions near m = 1 through the complement: every
   parameter ``m`` written ``1 - m1`` (:func:`to_complement`), which the
   printers turn into ``ellipkm1(m1)`` / ``ellipk(.., m1=m1)``;
+* Jacobi functions whose argument is a multiple of the quarter period,
+  ``cn(t K(m), m)``, written :class:`cn_K` ``(t, m)`` (and :class:`sn_K`,
+  :class:`dn_K`; :func:`to_quarter_periods`, back with
+  :func:`from_quarter_periods`): the float64 kernel reduces ``t`` exactly
+  instead of ``u = t K``, so no error of K times the number of periods
+  enters (:func:`asymptotics.numeric.jacobi_quarter_kernel`);
 * the inversions Delta -> k (periodic) and Delta -> m (fold): Newton's method
   with the analytic derivative, started from the series
   (:func:`newton_periodic_m`, :func:`newton_fold_y` in float64;
@@ -62,6 +68,11 @@ __all__ = [
     "to_carlson",
     "to_complement",
     "from_complement",
+    "sn_K",
+    "cn_K",
+    "dn_K",
+    "to_quarter_periods",
+    "from_quarter_periods",
     "two_minus_P_periodic",
     "periodic_dtdm",
     "fold_dtau_dm",
@@ -269,6 +280,97 @@ def to_complement(expr, mm, m1):
 def from_complement(expr, mm, m1):
     """The inverse of :func:`to_complement`: m1 -> 1 - mm."""
     return sp.sympify(expr).subs(m1, 1 - mm)
+
+
+class _JacobiInK(sp.Function):
+    r"""``f(t K(m), m)`` for a Jacobi function f, the argument given in units of the quarter period K(m).
+
+    Prints, in float64, to :func:`asymptotics.numeric.jacobi_quarter_kernel`
+    (a parameter written ``1 - x`` is passed as the complement ``x``; the
+    printer's ``jacobi_m_code``, when set, names an accurate ``m`` as well);
+    in mpmath, as the Jacobi function of ``t K(m)`` itself.  Rewrite back
+    with :func:`from_quarter_periods`.
+    """
+
+    nargs = 2
+    _index = None
+
+    def back(self):
+        from . import jacobi
+
+        t, mm = self.args
+        return getattr(jacobi, self._kind)(t * K(mm), mm)
+
+    def _eval_evalf(self, prec):
+        return self.back().evalf(prec)
+
+    def _numpycode(self, printer, **kwargs):
+        t, mm = self.args
+        x = _complement(mm)
+        comp = printer._print(x) if x is not None else printer._print(1 - mm)
+        mcode = getattr(printer, "jacobi_m_code", None)
+        extra = f", {mcode}" if mcode else ""
+        return "%s(%s, %s%s)[%d]" % (printer._module_format("asymptotics.numeric.jacobi_quarter_kernel"),
+                                     printer._print(t), comp, extra, self._index)
+
+    _asymptotics_numeric_code = _numpycode
+
+    def _mpmathcode(self, printer, **kwargs):
+        return printer._print(self.back())
+
+
+class sn_K(_JacobiInK):
+    """``sn(t K(m), m)``; see :class:`_JacobiInK`."""
+
+    _kind, _index = "sn", 0
+
+
+class cn_K(_JacobiInK):
+    """``cn(t K(m), m)``; see :class:`_JacobiInK`."""
+
+    _kind, _index = "cn", 1
+
+
+class dn_K(_JacobiInK):
+    """``dn(t K(m), m)``; see :class:`_JacobiInK`."""
+
+    _kind, _index = "dn", 2
+
+
+def to_quarter_periods(expr, lets=()):
+    """Write each sn, cn, dn whose argument is ``t K(m)`` with t free of K as :class:`sn_K` etc. of ``(t, m)``.
+
+    ``lets``: ``(symbol, value)`` pairs substituted into the arguments first
+    (an argument ``q s + eps K`` with ``q = 2 n K/L`` is ``K (2 n s/L +
+    eps)``).  Arguments that are not such multiples are left alone.
+
+    Examples
+    --------
+    >>> import sympy as sp
+    >>> from asymptotics.jacobi import K, cn
+    >>> s, L, m1 = sp.symbols('s L m1', positive=True)
+    >>> to_quarter_periods(cn(2*s*K(1 - m1)/L, 1 - m1))
+    cn_K(2*s/L, 1 - m1)
+    """
+    from .jacobi import cn, dn, sn
+
+    expr = sp.sympify(expr)
+    rep = {}
+    for f in expr.atoms(sn, cn, dn):
+        u, mm = f.args
+        for sym, val in reversed(tuple(lets)):
+            u = u.subs(sym, val)
+        t = sp.expand(u / K(mm))
+        if t.has(K):
+            t = sp.simplify(t)
+        if not t.has(K):
+            rep[f] = {"sn": sn_K, "cn": cn_K, "dn": dn_K}[f._kind](t, mm)
+    return expr.xreplace(rep)
+
+
+def from_quarter_periods(expr):
+    """The inverse of :func:`to_quarter_periods`."""
+    return sp.sympify(expr).replace(lambda e: isinstance(e, _JacobiInK), lambda e: e.back())
 
 
 def two_minus_P_periodic(P_expr, mm):

@@ -295,6 +295,34 @@ def test_agrees_with_mpmath(u, j, kind):
     _check_against_mpmath(u, kw)
 
 
+@example(t=-0.35056485419649086, j=14.894481273107164, kind="m1")  # cn = 0.003 in the sech regime
+@example(t=1.982040263834116, j=146.45, kind="m1")
+@example(t=50.0, j=300.0, kind="m1")
+@example(t=-49.5, j=12.0, kind="m")
+@example(t=0.5, j=0.0, kind="m1")  # m = 0: sin, cos of pi/4
+@example(t=1.0, j=16.0, kind="m1")  # cn(K) = 0, exactly a quarter period
+@example(t=3.0, j=8.0, kind="m1")
+@given(t=st.floats(-50.0, 50.0), j=exponent, kind=kinds)
+def test_quarter_kernel_against_mpmath(t, j, kind):
+    """jacobi_quarter_kernel(t, m1, m) = sn, cn, dn of t K(m), against mpmath (t K formed exactly there)."""
+    assume(not (kind == "m" and 10.0**-j == 1.0))  # m = 1: K = inf, outside the kernel's m1 in (0, 1]
+    kw, m, m1 = param(j, kind)
+    sn, cn, dn = nm.jacobi_quarter_kernel(t, m1, m if kind == "m" else None)
+    m1x = exact_m1(kw)
+    with mpmath.workprec(_bits(m1x)):
+        mx = 1 - m1x
+        K = mpmath.ellipk(mx)
+        u = mpmath.mpf(t) * K
+        ref = [mpmath.ellipfun(f, u, m=mx) for f in ("sn", "cn", "dn")]
+    rtol, atol = tol("jacobi quarter", "mpmath40")
+    for name, g, r in zip(("sn", "cn", "dn"), (sn, cn, dn), ref):
+        if (name, t % 2) in (("sn", 0.0), ("cn", 1.0)):  # sn(2 j K) = cn((2 j + 1) K) = 0 (mpmath: ~1e-297)
+            assert g == 0.0, (name, t, kw, g)  # the exact reduction hits the zero exactly
+            continue
+        bound = (rtol + atol * float(K)) * abs(float(r)) + 1e-320  # subnormal t: each step rounds at 5e-324
+        assert _err(g, r) <= bound, report_bad({"t": t, **kw, "f": name}, g, float(r), rtol + atol * float(K), 0.0)
+
+
 @needs_extended
 @example(n=1, t=16.0, s=1.0, j=300.0, kind="m1")
 @example(n=1, t=10.0, s=-1.0, j=12.0, kind="m1")

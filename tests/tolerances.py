@@ -38,6 +38,10 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     # never near 0), plus 1.6e-18 per unit of |u| + K (times k' for cn) next to the zeros of
     # sn, cn (measured 2.1e-19: long-double K error times the number of periods).
     ("jacobi", "mpmath40", "float64"): (4 * EPS, 1.6e-18, "measured 0.9 eps; 2.1e-19 per unit argument"),
+    # numeric.jacobi_quarter_kernel (argument t K, float64 ascent) against mpmath: relative
+    # rtol + atol * K (the error grows like K near m = 1, where cn, dn ~ sech): measured
+    # 3.1 eps at small m, 2.3 eps (1 + K) for m1 >= 1e-16, 5.5 eps (1 + K) down to m1 = 1e-300.
+    ("jacobi quarter", "mpmath40", "float64"): (4 * EPS, 12 * EPS, "relative, atol per unit K; measured 5.5 eps (1 + K)"),
     # K, E, F(phi), E(phi) against mpmath at 40 digits, m1 in [1e-300, 1], |phi| <= 1e3:
     # measured 0.5 eps (K), 1.4 eps (E, by numeric.ellipe_kernel), 1.8 eps (F), 3.7 eps (E(phi)).
     ("ellint", "mpmath40", "float64"): (8 * EPS, 0.0, "measured <= 3.7 eps"),
@@ -61,10 +65,10 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     ("P", "periodic", "generated"): (6 * EPS, 0.0, "times kappa; measured 3.3 eps kappa"),
     ("2-P", "periodic", "generated"): (6 * EPS, 0.0, "K - pi/2 form, times kappa; measured 2.9 eps kappa"),
     ("P(Delta)", "periodic", "generated"): (6 * EPS, 0.0, "k(Delta) then P; measured 1.5 eps"),
-    ("profile", "periodic", "generated"): (4 * EPS, 4 * EPS, "atol per unit A (1 + |u|); measured 1.4 eps"),
+    ("profile", "periodic", "generated"): (4 * EPS, 4 * EPS, "atol per unit A (1 + |u|); measured 0.74 eps"),
     ("fold P", "fold", "generated"): (4 * EPS, 0.0, "times kappa; measured 2.2 eps kappa"),
     ("fold Delta", "fold", "generated"): (8 * EPS, 0.0, "Delta and xi; measured 1.7 eps (E by ellipe_kernel)"),
-    ("profile", "fold", "generated"): (4 * EPS, 4 * EPS, "atol per unit A0 (1 + K); measured 0.4 eps"),
+    ("profile", "fold", "generated"): (4 * EPS, 4 * EPS, "atol per unit A0 (1 + K); measured 0.68 eps"),
     ("fold m(Delta)", "fold", "generated"): (8 * EPS, 0.0, "times (1 + kappa); measured 2.7 eps (1 + kappa)"),
     # The generated mpmath modules at 30 digits against references certified at 50 and 70 digits:
     # forward quantities (times 1 + kappa where stated) and the two inversions.

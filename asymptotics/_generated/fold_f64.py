@@ -80,8 +80,7 @@ def fold_profile_of_m(s, m, L, m1=None):
 
 def _fold_profile_of_m(m, m1, s, L):
     """Kernel of :func:`fold_profile_of_m` on validated float64 arrays (no checks)."""
-    _f0 = scipy.special.ellipkm1(m1)
-    return 8*_f0*numpy.cos(s)*asymptotics.numeric.ellipj_kernel(2*_f0*s/L, m1)[2]/L
+    return 8*numpy.cos(s)*scipy.special.ellipkm1(m1)*asymptotics.numeric.jacobi_quarter_kernel(2*s/L, m1, m)[2]/L
 
 
 def fold_m_m1_of_delta(Delta, L):

@@ -138,9 +138,8 @@ def periodic_profile_of_k(s, k, L, n):
 def _periodic_profile_of_k(s, k, L, n):
     """Kernel of :func:`periodic_profile_of_k` on validated float64 arrays (no checks)."""
     m1 = (1.0 - k) * (1.0 + k)  # exact to rounding as k -> 1
-    _f0 = scipy.special.ellipkm1(m1)
-    q = 2*_f0*n/L
-    return -2*k*asymptotics.numeric.ellipj_kernel(_f0*((1/2)*(-1)**n + 1/2) + q*s, m1)[1]/q
+    q = 2*n*scipy.special.ellipkm1(m1)/L
+    return -2*k*asymptotics.numeric.jacobi_quarter_kernel((1/2)*(-1)**n + 1/2 + 2*n*s/L, m1, k**2)[1]/q
 
 
 def periodic_k_of_delta(Delta, L):
