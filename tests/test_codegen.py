@@ -19,7 +19,7 @@ import pytest
 import sympy as sp
 
 from asymptotics import codegen, periodic, rewrites
-from asymptotics.jacobi import E, K, dn
+from asymptotics.jacobi import E, K, cn, dn
 
 GEN = Path(codegen.__file__).resolve().parent / "_generated"
 REGEN = "python -m asymptotics.codegen"
@@ -126,6 +126,32 @@ def test_complement_round_trip():
     c = rewrites.to_complement(expr, m, m1)
     assert not c.has(K(m)) and c.has(K(1 - m1)) and c.has(dn(u * K(1 - m1), 1 - m1))
     assert sp.simplify(rewrites.from_complement(c, m, m1) - expr) == 0
+
+
+def test_quarter_period_round_trip():
+    # The float64 printer's cn(t K, m) -> cn_K(t, m), on every generated expression: back equals the original,
+    # and both profiles are rewritten (their arguments are multiples of K once the lets are substituted).
+    rewritten = []
+    for _, (backend, specs, _) in codegen.modules().items():
+        for spc in specs:
+            if spc.expr is None or backend != "f64":
+                continue
+            q = rewrites.to_quarter_periods(spc.expr, spc.lets)
+            back, orig = rewrites.from_quarter_periods(q), spc.expr
+            for sym, val in reversed(spc.lets):
+                back, orig = back.subs(sym, val), orig.subs(sym, val)
+            assert sp.simplify(back - orig) == 0, spc.name
+            if q != spc.expr:
+                rewritten.append(spc.name)
+                for f in q.atoms(rewrites.sn_K, rewrites.cn_K, rewrites.dn_K):
+                    assert not f.args[0].has(K), (spc.name, f)
+    assert {"periodic_profile_of_k", "fold_profile_of_m"} <= set(rewritten)
+    u = sp.Symbol("u")
+    assert rewrites.to_quarter_periods(cn(u, m)) == cn(u, m)  # not a multiple of K: left alone
+    x = sp.Rational(3, 10)
+    with mpmath.workdps(40):
+        want = mpmath.ellipfun("dn", mpmath.mpf("0.7") * mpmath.ellipk(mpmath.mpf("0.3")), m=mpmath.mpf("0.3"))
+    assert abs(sp.N(rewrites.dn_K(sp.Rational(7, 10), x), 30) - sp.Float(want, 30)) < 1e-25
 
 
 def test_inversion_derivatives():
