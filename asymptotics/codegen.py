@@ -61,7 +61,7 @@ from .rewrites import (
     to_carlson,
     to_complement,
     to_quarter_periods,
-    two_minus_P_periodic,
+    two_minus_P_in_Y,
 )
 
 __all__ = ["Spec", "modules", "render", "generate", "main", "OUT_DIR", "cheap_form", "fold_weak_series",
@@ -223,7 +223,7 @@ def _periodic_specs():
     dl = comp(to_carlson(b.Delta / L, mm))
     amp = comp(sp.simplify(-b.h_antiderivative / cn(periodic.u, mm)).subs(periodic.q, qv))
     prof = comp(b.h_antiderivative.subs(periodic.u, q * s + eps_shift * K(mm)))
-    tmp = comp(two_minus_P_periodic(b.P_commensurate, mm))
+    tmp, Ysym, Yval = two_minus_P_in_Y(b.P_commensurate, mm)  # (2 m - Y^2)/(1 + Y), Y = (4 K^2 - pi^2)/pi^2
     # Newton start: the series k^2(Delta/L) through (Delta/L)^6 (its error ~ t^7 is ~5e-8 at t = 1/9)
     k2 = periodic_series_in_delta(6)["k2"].subs(periodic.delta_ratio, sp.Symbol("t"))
     kdoc = "Takes the MODULUS k in [0, 1)."
@@ -243,8 +243,8 @@ def _periodic_specs():
              f"Load for L = N pi, n = N, Eq. (p-period-final); L must be commensurate. {kdoc}",
              ["k", "Lcomm"], "k", P, lets=[(q, comp(2 * K(mm) / sp.pi))]),
         Spec("periodic_two_minus_P_commensurate_of_k", "k, L",
-             f"2 - P for L = N pi through K - pi/2 (no cancellation near threshold). {kdoc}",
-             ["k", "Lcomm"], "k", tmp),
+             f"2 - P for L = N pi as (2 k^2 - Y^2)/(1 + Y), Y = (2K/pi)^2 - 1 (no cancellation near threshold). {kdoc}",
+             ["k", "Lcomm"], "k", tmp, lets=[(Ysym, comp(Yval))]),
         Spec("periodic_delta_over_L_of_k", "k", f"Delta/L = 2 (1 - E/K) in the R_D form, Eq. (delta-period-final). {kdoc}",
              ["k"], "k", dl),
         Spec("periodic_delta_of_k", "k, L", f"Delta = 2 L (1 - E/K), Eq. (delta-period-final). {kdoc}",

@@ -17,12 +17,14 @@ The rewrites (each has an exact inverse, tested by rewriting back):
 * ``1 - E/K`` at small m: ``K - E = (m/3) R_D(0, 1 - m, 1)`` (DLMF 19.25.1),
   with Carlson's R_D as the SymPy function :class:`carlson_rd`
   (:func:`to_carlson`; back with ``expr.rewrite(K)``);
-* ``2 - P`` near the threshold of the periodic branch: with
-  ``K = pi/2 + X`` and ``X = K - pi/2`` the SymPy function
-  :class:`ellipk_excess` (evaluated by the positive-term AGM sum, no
-  subtraction), ``2 - P = (2 m - (x^2 - 1)^2)/x^2``, ``x = 2K/pi``, whose
-  ``x^2 - 1 = (4/pi) X (1 + X/pi)`` keeps full accuracy as m -> 0
-  (:func:`two_minus_P_periodic`);
+* ``2 - P`` near the threshold of the periodic branch:
+  ``2 - P = (2 m - Y^2)/(1 + Y)``, ``Y = x^2 - 1 = (4 K^2 - pi^2)/pi^2``,
+  ``x = 2K/pi`` (:func:`two_minus_P_in_Y`, the generated form): Y enters
+  squared or beside 1, so its absolute accuracy (one ``ellipkm1``) is
+  enough for relative accuracy as m -> 0; and the positive-term form with
+  ``K = pi/2 + X``, ``X = K - pi/2`` the SymPy function
+  :class:`ellipk_excess` evaluated by an AGM sum
+  (:func:`two_minus_P_periodic`: as accurate, five times slower);
 * K, E and the Jacobi functions near m = 1 through the complement: every
   parameter ``m`` written ``1 - m1`` (:func:`to_complement`), which the
   printers turn into ``ellipkm1(m1)`` / ``ellipk(.., m1=m1)``;
@@ -74,6 +76,7 @@ __all__ = [
     "to_quarter_periods",
     "from_quarter_periods",
     "two_minus_P_periodic",
+    "two_minus_P_in_Y",
     "periodic_dtdm",
     "fold_dtau_dm",
     "newton_periodic_m",
@@ -385,6 +388,28 @@ def two_minus_P_periodic(P_expr, mm):
     num, den = sp.fraction(e)
     num = sp.collect(sp.expand(num), X)
     return (num / den).subs(X, ellipk_excess(mm))
+
+
+def two_minus_P_in_Y(P_expr, mm):
+    """2 - P as a rational function of Y = x^2 - 1 = (4 K^2 - pi^2)/pi^2, x = 2K/pi; returns ``(expr, Y, Y_value)``.
+
+    For the commensurate load Eq. (p-period-final) this is
+    ``(2 m - Y^2)/(1 + Y)``: ``2 m`` is exact and ``Y`` enters only squared
+    (``Y^2 ~ m^2/4``, a relative correction of order m) and through the
+    denominator ``1 + Y = x^2``, so the absolute error of ``Y`` (a few eps:
+    ``4 K^2 - pi^2`` with K rounded cancels at small m) costs only a few
+    eps *relative* in ``2 - P``, with one ``ellipkm1`` and no AGM.  This is
+    the form the float64 code is generated from (measured 3.7 eps times the
+    condition number of the difference, against 2.9 for the positive-term
+    :func:`two_minus_P_periodic` with its AGM sum, which is several times
+    slower).  ``Y`` is returned as a symbol with its value, to be assigned
+    first (a let of :mod:`asymptotics.codegen`).
+    """
+    Y = sp.Symbol("Y")
+    e = sp.factor(sp.cancel(sp.expand(2 - sp.sympify(P_expr).subs(K(mm), sp.pi / 2 * sp.sqrt(1 + Y)))))
+    if e.has(K) or e.has(sp.sqrt(1 + Y)):
+        raise ValueError("P must depend on K only through K^2 (the load of Eq. p-period-final does)")
+    return e, Y, (4 * K(mm) ** 2 - sp.pi**2) / sp.pi**2
 
 
 def periodic_dtdm(mm, m1):

@@ -60,10 +60,13 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     # (HYPOTHESIS_PROFILE=long) plus the pinned edges (Delta/L 1e-16..1/9, m 1e-12..1-1e-15 via m1,
     # L/lambda 2..1e4); where a condition number kappa is stated in the test the bound is rtol * kappa
     # and the measured value is err/(eps kappa).
+    # 2 - P: 6000 points, k in [0.6, 0.999] and log-uniform in [1e-8, 0.999]; the earlier positive-term form
+    # (K - pi/2 by an AGM sum) measured 4.07 eps kappa on the same points (the error is K's rounding, ~1 ulp,
+    # times a condition number ~3 kappa with respect to K).
     ("Delta/L", "periodic", "generated"): (5 * EPS, 0.0, "R_D form; measured 2.4 eps"),
     ("k(Delta)", "periodic", "generated"): (5 * EPS, 0.0, "Newton from the series; measured 1.3 eps"),
     ("P", "periodic", "generated"): (6 * EPS, 0.0, "times kappa; measured 3.3 eps kappa"),
-    ("2-P", "periodic", "generated"): (6 * EPS, 0.0, "K - pi/2 form, times kappa; measured 2.9 eps kappa"),
+    ("2-P", "periodic", "generated"): (6 * EPS, 0.0, "(2m - Y^2)/(1 + Y) form, times kappa; measured 3.96 eps kappa"),
     ("P(Delta)", "periodic", "generated"): (6 * EPS, 0.0, "k(Delta) then P; measured 1.5 eps"),
     ("profile", "periodic", "generated"): (4 * EPS, 4 * EPS, "atol per unit A (1 + |u|); measured 0.74 eps"),
     ("fold P", "fold", "generated"): (4 * EPS, 0.0, "times kappa; measured 2.2 eps kappa"),
