@@ -471,14 +471,25 @@ def newton_periodic_m(t, m0):
         f = tv - t
         lo = np.where(f < 0, np.maximum(lo, m), lo)
         hi = np.where(f > 0, np.minimum(hi, m), hi)
-        new = m - f / d
-        new = np.where((new <= lo) | (new >= hi), 0.5 * (lo + hi), new)
-        # converged: the step is at rounding level, or the residual is (then this step is the last useful one)
-        done = (np.abs(new - m) <= 2 * _EPS * np.abs(new)) | (np.abs(f) <= _EPS * t)
+        step = f / d
+        new = m - step
+        bisect = (new <= lo) | (new >= hi)
+        new = np.where(bisect, 0.5 * (lo + hi), new)
+        # converged: a Newton step whose successor would be below eps/8 (the error after a Newton step is
+        # (t''/(2 t')) step^2, and |t''/(2 t')| <= PERIODIC_NEWTON_C), or the step or the residual is at
+        # rounding level; the first saves the confirming evaluation when the series start is close.
+        done = ((PERIODIC_NEWTON_C * step * step <= 0.125 * _EPS * np.abs(new)) & ~bisect) \
+            | (np.abs(step) <= 2 * _EPS * np.abs(new)) | (np.abs(f) <= _EPS * t)
         m = np.where(t == 0, 0.0, new)
         if np.all(done | (t == 0)):
             break
     return m
+
+
+#: Bound of |t''(m)/(2 t'(m))| for t = Delta/L = 2 (1 - E/K) on the periodic branch's range m in [0, 0.84]
+#: (t < 1): the maximum is 1.2196 at m = 0.836 (1/8 at m -> 0), by 30-digit differentiation with mpmath,
+#: recomputed in tests/test_codegen.py; 2.5 leaves a factor 2.
+PERIODIC_NEWTON_C = 2.5
 
 
 #: d(Delta L/pi^2)/dm through m^3, from the series Delta L/pi^2 = 4 + m^2/8 + m^3/8 + 231 m^4/2048 + ...

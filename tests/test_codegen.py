@@ -154,6 +154,19 @@ def test_quarter_period_round_trip():
     assert abs(sp.N(rewrites.dn_K(sp.Rational(7, 10), x), 30) - sp.Float(want, 30)) < 1e-25
 
 
+def test_periodic_newton_constant_bounds_the_quadratic_term():
+    # newton_periodic_m stops after a Newton step whose successor is predicted below eps/8 with
+    # |t''/(2 t')| <= PERIODIC_NEWTON_C on m in [0, 0.84]: recompute the ratio by mpmath differentiation
+    # of t = 2 (1 - E/K) at 30 digits on a grid (independent of the float64 kernel).
+    with mpmath.workdps(30):
+        def t(mm):
+            return 2 * (1 - mpmath.ellipe(mm) / mpmath.ellipk(mm))
+
+        worst = max(abs(mpmath.diff(t, x, 2)) / (2 * mpmath.diff(t, x, 1))
+                    for x in (mpmath.mpf(j) / 60 * mpmath.mpf("0.84") for j in range(1, 61)))
+    assert 2 * worst <= rewrites.PERIODIC_NEWTON_C, worst  # the documented factor 2 of margin
+
+
 def test_inversion_derivatives():
     # d(Delta/L)/dm and d(E K)/dm of the Newton kernels, against SymPy's own derivatives of K, E.
     t = 2 * (1 - E(m) / K(m))
