@@ -487,9 +487,9 @@ def newton_periodic_m(t, m0):
 
 
 #: Bound of |t''(m)/(2 t'(m))| for t = Delta/L = 2 (1 - E/K) on the periodic branch's range m in [0, 0.84]
-#: (t < 1): the maximum is 1.2196 at m = 0.836 (1/8 at m -> 0), by 30-digit differentiation with mpmath,
-#: recomputed in tests/test_codegen.py; 2.5 leaves a factor 2.
-PERIODIC_NEWTON_C = 2.5
+#: (t < 1 needs m < 0.83): it grows with m, to 1.2598 at m = 0.84 (1/8 at m -> 0), by 30-digit
+#: differentiation with mpmath, recomputed in tests/test_codegen.py; 3 leaves a factor 2.4.
+PERIODIC_NEWTON_C = 3.0
 
 
 #: d(Delta L/pi^2)/dm through m^3, from the series Delta L/pi^2 = 4 + m^2/8 + m^3/8 + 231 m^4/2048 + ...
