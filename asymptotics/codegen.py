@@ -60,6 +60,9 @@ from .rewrites import (
     periodic_series_in_delta,
     to_carlson,
     to_complement,
+    FOLD_START_DEGREE,
+    FOLD_START_S,
+    fold_start_chebyshev,
     to_quarter_periods,
     two_minus_P_in_Y,
 )
@@ -303,16 +306,16 @@ def _fold_specs():
              ["s", "m", "L"], "m", comp(h)),
         Spec("fold_m_m1_of_delta", "Delta, L",
              "The PARAMETER m and its complement m1 at displacement Delta in [Delta_F, L), Delta_F = 4 pi^2/L: "
-             "Newton in y = -log(m1) (asymptotics.rewrites.newton_fold_y, or newton_fold_y_mp) from the "
-             "weak-localization series m = sqrt(8 t) + ..., t = L (Delta - Delta_F)/pi^2, or from "
-             "m1 = 16 exp(-Delta L/8). Returns (m, m1).",
+             "Newton in y = -log(m1) (asymptotics.rewrites.newton_fold_y, or newton_fold_y_mp) from a "
+             "Chebyshev fit of y/sqrt(t), t = L (Delta - Delta_F)/pi^2, for t <= 8 (float64; mpmath: the "
+             "weak-localization series m = sqrt(8 t) + ... for t < 0.05) or from the large-tau expansion of "
+             "m1 ~ 16 exp(-Delta L/8). Returns (m, m1).",
              ["L", "Delta_fold"], "",
              body={"f64": ["tau = Delta / ({scale})",
                            "t = L * (Delta - ({DF})) / numpy.pi**2",
-                           "near = t < 0.05",
-                           "tn = numpy.where(near, numpy.maximum(t, 0.0), 0.0)  # t < 0 by rounding at Delta_F",
-                           "m0 = numpy.clip({start}, 0.0, 0.5)",
-                           "y0 = numpy.where(near, -numpy.log1p(-m0), 2.0 * (tau - numpy.log(4.0)))",
+                           "# start: Chebyshev fit of y/sqrt(t) (asymptotics.rewrites.fold_start_chebyshev), degree "
+                           f"{FOLD_START_DEGREE} on sqrt(t) <= {FOLD_START_S}",
+                           f"y0 = fold_y_start(tau, t, {fold_start_chebyshev()!r}, {FOLD_START_S!r})",
                            "return newton_fold_y(tau, y0)"],
                    "mp": ["tau = Delta / ({scale})",
                           "tn = max(L * (Delta - ({DF})) / mpmath.pi**2, 0)  # < 0 by rounding at Delta_F",
@@ -667,7 +670,7 @@ def render() -> dict:
         lines += [f"import {mod}" for mod in imports]
         lines += ["", _VALIDATE_IMPORT]
         if backend == "f64":
-            lines += ["from asymptotics.rewrites import newton_fold_y, newton_periodic_m  # noqa: F401"]
+            lines += ["from asymptotics.rewrites import fold_y_start, newton_fold_y, newton_periodic_m  # noqa: F401"]
         else:
             lines += ["from asymptotics.rewrites import newton_fold_y_mp, newton_periodic_m_mp  # noqa: F401"]
         lines += ["", f"__all__ = {[spc.name for spc in specs]!r}"]

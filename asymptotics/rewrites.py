@@ -81,6 +81,8 @@ __all__ = [
     "fold_dtau_dm",
     "newton_periodic_m",
     "newton_fold_y",
+    "fold_y_start",
+    "fold_start_chebyshev",
     "newton_periodic_m_mp",
     "newton_fold_y_mp",
     "power_series_coefficients",
@@ -517,20 +519,94 @@ def _fold_tau_dtau(m, m1):
     return Ev * Kv, np.where(m < 1e-3, series, exact)
 
 
+#: sup over y > 0 of y |tau''(y)| / (2 tau'(y)) for tau = E K, m1 = exp(-y): 1/2 as y -> 0 (0.47 at y = 1,
+#: 0.30 at 3, 0.006 at 10), by 60-digit differentiation with mpmath, recomputed in tests/test_codegen.py;
+#: 1 leaves a factor 2.  The error after a Newton step in y is (tau''/(2 tau')) step^2 <= FOLD_NEWTON_C_REL step^2 / y.
+FOLD_NEWTON_C_REL = 1.0
+
+#: The Chebyshev start of the fold inversion covers s = sqrt(t) in [0, FOLD_START_S] (t <= 8, tau <= 7.4);
+#: beyond it the large-tau expansion (two fixed-point passes) is better than 1e-10.
+FOLD_START_S = 2.83
+FOLD_START_DEGREE = 14
+
+
+@lru_cache(maxsize=None)
+def fold_start_chebyshev(degree: int = FOLD_START_DEGREE, S: float = FOLD_START_S) -> tuple:
+    """Chebyshev coefficients of y(s)/s on s in [0, S], s = sqrt(t), t = 16 tau/pi^2 - 4, for the start of :func:`newton_fold_y`.
+
+    ``y = -log(m1)`` solves ``E K = tau`` (:func:`newton_fold_y_mp` at 30
+    digits) at the ``degree + 1`` Chebyshev points of the first kind, and the
+    coefficients come from the discrete orthogonality of T_j there, in
+    mpmath (deterministic, no floating-point least squares), rounded to
+    float64.  ``y/s`` is analytic at ``s = 0`` (``m = 2 sqrt(2) s - 4 s^2 +
+    ...``, the weak-localization series).  Measured start error: 2.0e-9
+    relative at degree 14 on [0, 2.83] (3.1e-7 at degree 10, 5.1e-11 at 18).
+    """
+    n = degree + 1
+    with mpmath.workdps(30):
+        xs = [mpmath.cos(mpmath.pi * (k + mpmath.mpf(1) / 2) / n) for k in range(n)]
+        fs = []
+        for x in xs:
+            sv = (x + 1) * mpmath.mpf(S) / 2
+            tau = mpmath.pi**2 * (sv**2 + 4) / 16
+            _, m1 = newton_fold_y_mp(tau, max(2 * (tau - mpmath.log(4)), mpmath.mpf("0.1")))
+            fs.append(-mpmath.log(m1) / sv)
+        coeffs = []
+        for j in range(n):
+            c = sum(f * mpmath.chebyt(j, x) for f, x in zip(fs, xs)) * 2 / n
+            coeffs.append(float(c / 2 if j == 0 else c))
+    return tuple(coeffs)
+
+
+def fold_y_start(tau, t, coeffs, S=FOLD_START_S):
+    """Start y0 of :func:`newton_fold_y`: the Chebyshev fit for sqrt(t) <= S, else the large-tau expansion.
+
+    Large tau: ``tau = Lambda + m1 g(Lambda)``, ``Lambda = log(4/k')``,
+    ``g = (Lambda - 1)/4 + Lambda (Lambda - 1/2)/2`` (from K and E to first
+    order in m1, DLMF 19.12.1), ``m1 = 16 exp(-2 Lambda)``, solved by two
+    fixed-point passes from ``Lambda = tau``; ``y = 2 (Lambda - log 4)``
+    (relative error 9e-11 at t = 8, 6e-15 at t = 12).
+    """
+    tau = np.asarray(tau, dtype=float)
+    t = np.asarray(t, dtype=float) + 0 * tau
+    shape = t.shape
+    t, tau = t.ravel(), np.broadcast_to(tau, shape).ravel()
+    sv = np.sqrt(np.maximum(t, 0.0))  # t < 0 by rounding at Delta_F
+    y = np.empty_like(sv)
+    mid = sv <= S
+    if np.any(mid):
+        sm = sv[mid]
+        y[mid] = np.polynomial.chebyshev.chebval(2.0 * sm / S - 1.0, coeffs) * sm
+    # tau > 40: 16 exp(-2 tau) g < 1e-31, y = 2 (tau - log 4) exactly in float64 (newton_fold_y's shortcut)
+    top = ~mid & (tau > 40.0)
+    y[top] = 2.0 * (tau[top] - math.log(4.0))
+    far = ~mid & ~top
+    if np.any(far):
+        tf = tau[far]
+        lam = tf
+        for _ in range(2):
+            lam = tf - 16.0 * np.exp(-2.0 * lam) * ((lam - 1.0) / 4.0 + lam * (lam - 0.5) / 2.0)
+        y[far] = 2.0 * (lam - math.log(4.0))
+    return y.reshape(shape)
+
+
 def newton_fold_y(tau, y0):
     """Solve E(m) K(m) = tau for y = -log(1 - m) by safeguarded Newton from ``y0``.
 
     Works in y so that m1 = exp(-y) is exact when m is within 1e-300 of 1;
     m = -expm1(-y).  The bracket is [0, 2 tau + 2] (E K = pi^2/4 at y = 0 and
-    E K > y/2 for large y).  Returns ``(m, m1)``.
+    E K > y/2 for large y).  Each element stops at the first Newton step
+    whose successor is predicted below eps/8 (``FOLD_NEWTON_C_REL``), or
+    when its step, bracket or residual reaches rounding level; only the
+    elements still running are evaluated in the next round.  Returns
+    ``(m, m1)``.
 
     Parameters
     ----------
     tau : ndarray
         Delta L/16 > pi^2/4.  Already validated (a kernel).
     y0 : ndarray
-        Start: from the weak-localization series m = sqrt(8 t) near the
-        threshold or from m1 ~ 16 exp(-2 tau) for large tau.
+        Start (:func:`fold_y_start`).
 
     Returns
     -------
@@ -538,32 +614,41 @@ def newton_fold_y(tau, y0):
         m1 underflows to 0 for tau > 372 (m within 1e-323 of 1).
     """
     tau_in = np.asarray(tau, dtype=float)
+    y_full = np.asarray(y0, dtype=float) + 0 * tau_in
+    shape = y_full.shape
+    tau_f = np.broadcast_to(tau_in, shape).ravel()
     # Above tau = 40, E = 1 and K = log(4/k') to within m1 log(m1) ~ 1e-33 (DLMF 19.12.1),
     # so y = 2 (tau - log 4) exactly in float64; this also covers m1 below the
     # underflow threshold (tau > 372), where K(1 - m1) cannot be evaluated.
-    big = tau_in > 40.0
-    tau = np.where(big, 40.0, tau_in)
-    y = np.asarray(y0, dtype=float) + 0 * tau
-    lo, hi = np.zeros_like(y), 2.0 * tau + 2.0
-    y = np.clip(y, lo, hi)
+    big = tau_f > 40.0
+    out = np.where(big, 2.0 * (tau_f - math.log(4.0)), y_full.ravel())
+    act = np.flatnonzero(~big)
+    ta = tau_f[act]
+    lo, hi = np.zeros_like(ta), 2.0 * ta + 2.0
+    ya = np.clip(out[act], lo, hi)
     for _ in range(100):
-        m1 = np.exp(-y)
-        m = -np.expm1(-y)
-        tv, d = _fold_tau_dtau(m, m1)
-        f = tv - tau
-        lo = np.where(f < 0, np.maximum(lo, y), lo)
-        hi = np.where(f > 0, np.minimum(hi, y), hi)
+        if act.size == 0:
+            break
+        tv, d = _fold_tau_dtau(-np.expm1(-ya), np.exp(-ya))
+        f = tv - ta
+        lo = np.where(f < 0, np.maximum(lo, ya), lo)
+        hi = np.where(f > 0, np.minimum(hi, ya), hi)
         with np.errstate(divide="ignore", invalid="ignore"):
-            new = y - f / d
+            step = f / d
+            new = ya - step
         bad = ~np.isfinite(new) | (new <= lo) | (new >= hi)
         new = np.where(bad, 0.5 * (lo + hi), new)
-        # converged: the step or the bracket is at rounding level, or the residual is (near Delta_F,
-        # where d tau/dy -> 0, the residual reaches its rounding floor 2 eps tau long before the step does)
-        done = (np.abs(new - y) <= 4 * _EPS * np.abs(new)) | (hi - lo <= 4 * _EPS * hi) | (np.abs(f) <= 2 * _EPS * tau)
-        y = new
-        if np.all(done):
-            break
-    y = np.where(big, 2.0 * (tau_in - math.log(4.0)), y)
+        # converged: a Newton step with predicted successor below eps/8 relative, or the step or the bracket
+        # is at rounding level, or the residual is (near Delta_F, where d tau/dy -> 0, the residual reaches
+        # its rounding floor 2 eps tau long before the step does)
+        with np.errstate(invalid="ignore"):
+            done = ((FOLD_NEWTON_C_REL * step * step <= 0.125 * _EPS * new * new) & ~bad) \
+                | (np.abs(new - ya) <= 4 * _EPS * np.abs(new)) | (hi - lo <= 4 * _EPS * hi) | (np.abs(f) <= 2 * _EPS * ta)
+        out[act[done]] = new[done]
+        keep = ~done
+        act, ta, ya, lo, hi = act[keep], ta[keep], new[keep], lo[keep], hi[keep]
+    out[act] = ya  # not reached in practice (100 rounds)
+    y = out.reshape(shape)
     return -np.expm1(-y), np.exp(-y)
 
 

@@ -167,6 +167,27 @@ def test_periodic_newton_constant_bounds_the_quadratic_term():
     assert 2 * worst <= rewrites.PERIODIC_NEWTON_C, worst  # the documented factor 2 of margin
 
 
+def test_fold_newton_constant_and_start():
+    # newton_fold_y's predicted-error stop uses y |tau''/(2 tau')| <= FOLD_NEWTON_C_REL (with a factor 2),
+    # tau(y) = E K at m1 = exp(-y), differentiated by mpmath at 60 digits on y in [1e-4, 40].
+    with mpmath.workdps(60):
+        def tau(y):
+            return mpmath.ellipe(-mpmath.expm1(-y)) * mpmath.ellipk(-mpmath.expm1(-y))
+
+        ys = [mpmath.mpf(10) ** (mpmath.mpf(j) / 40 * 5.6 - 4) for j in range(41)]
+        worst = max(y * abs(mpmath.diff(tau, y, 2)) / (2 * mpmath.diff(tau, y, 1)) for y in ys)
+    assert 2 * worst <= rewrites.FOLD_NEWTON_C_REL, worst
+    # The start is within 5e-9 relative (one Newton step then ends below eps/8 with that constant:
+    # (5e-9)^2 <= eps/8): against mpmath findroot of E K = tau, independent of the Chebyshev fit's own solver.
+    co = rewrites.fold_start_chebyshev()
+    for t in (1e-6, 1e-3, 0.05, 0.3, 1.0, 2.5, 5.0, 7.9, 8.1, 12.0, 30.0):
+        with mpmath.workdps(30):
+            tv = mpmath.pi**2 * (mpmath.mpf(t) + 4) / 16
+            yref = mpmath.findroot(lambda y: tau(y) - tv, (mpmath.mpf("1e-20"), 2 * tv + 2), solver="anderson")
+        y0 = float(rewrites.fold_y_start(float(tv), t, co))
+        assert abs(y0 - float(yref)) <= 5e-9 * float(yref), (t, y0, yref)
+
+
 def test_inversion_derivatives():
     # d(Delta/L)/dm and d(E K)/dm of the Newton kernels, against SymPy's own derivatives of K, E.
     t = 2 * (1 - E(m) / K(m))
