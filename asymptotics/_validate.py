@@ -195,13 +195,20 @@ def check_delta_below_L(Delta, L):
 
 
 def check_delta_fold(Delta, L, Delta_F):
-    """Raise ``ValueError`` unless Delta_F <= Delta < L: the fold branch exists only there."""
+    """Raise ``ValueError`` unless Delta_F <= Delta < L: the fold branch exists only there.
+
+    A ``Delta`` within 4 float64 ulps below ``Delta_F`` is accepted as
+    ``Delta_F`` (the rounding of ``4 pi^2/L`` differs by an ulp between
+    float64 and a correctly rounded mpmath value).
+    """
     d, ll, df = np.broadcast_arrays(np.asarray(Delta, dtype=float), np.asarray(L, dtype=float),
                                     np.asarray(Delta_F, dtype=float))
     nonfinite = ~np.isfinite(d)
     if np.any(nonfinite):
         raise ValueError(f"Delta must be finite and lie in [Delta_F, L) = [4 pi^2/L, L), got {d[nonfinite].ravel()[0]!r}")
-    bad = (d < df) | (d >= ll)
+    # Delta_F itself is rounded (4 pi^2/L in float64, or an mpmath value rounded to float): a Delta up to
+    # 4 float64 ulps below it is Delta_F (the kernels then return m = 0).
+    bad = (d < df * (1.0 - 8.9e-16)) | (d >= ll)
     if np.any(bad):
         raise ValueError(f"Delta must lie in [Delta_F, L) = [4 pi^2/L, L), got Delta = {d[bad].ravel()[0]!r} "
                          f"(Delta_F = {df[bad].ravel()[0]!r}, L = {ll[bad].ravel()[0]!r})")

@@ -32,8 +32,12 @@ its kernel ``_<name>``, which takes validated float64 arrays and calls the
 bare special functions: ``scipy.special.ellipkm1(m1)`` for ``K(1 - m1)``,
 ``scipy.special.elliprd`` for R_D, :func:`asymptotics.numeric.ellipe_kernel`
 (one ``scipy.special.ellipe`` call corrected for the rounding of
-``m = 1 - m1``) for E, :func:`asymptotics.numeric.ellipj_kernel` for the
-Jacobi functions.  Each special-function call is evaluated once
+``m = 1 - m1``) for E, :func:`asymptotics.numeric.jacobi_quarter_kernel`
+for a Jacobi function of a multiple of the quarter period, ``f(t K, m)``
+(both profiles: the argument is reduced in units of K, exactly;
+:func:`asymptotics.rewrites.to_quarter_periods`), and
+:func:`asymptotics.numeric.ellipj_kernel` for any other Jacobi argument.
+Each special-function call is evaluated once
 (:func:`_hoist_special`), and the arithmetic around it is the cheapest of a
 few algebraically equal forms (:func:`cheap_form`, checked equal by
 ``simplify`` at generation time).  Each public function says in its name
@@ -462,8 +466,10 @@ class _KernelPrinter(JacobiNumericPrinter):
     """The float64 printer of the kernels: bare SciPy calls, no validation inside.
 
     ``K(1 - x) -> scipy.special.ellipkm1(x)``, ``K(m) -> scipy.special.ellipk(m)``,
-    Jacobi functions -> :func:`asymptotics.numeric.ellipj_kernel`; E is
-    hoisted by :func:`_hoist_special` (it needs K) and never printed here.
+    Jacobi functions -> :func:`asymptotics.numeric.ellipj_kernel` (those of
+    ``t K`` are :class:`asymptotics.rewrites.cn_K` etc. by then and print
+    themselves); E is hoisted by :func:`_hoist_special` (it needs K) and
+    never printed here.
     """
 
     def _print_elliptic(self, expr, **kwargs):

@@ -622,10 +622,26 @@ def newton_fold_y(tau, y0):
     # underflow threshold (tau > 372), where K(1 - m1) cannot be evaluated.
     big = tau_f > 40.0
     out = np.where(big, 2.0 * (tau_f - math.log(4.0)), y_full.ravel())
-    act = np.flatnonzero(~big)
+    # E K >= pi^2/4 = E K at y = 0: at (a rounded) Delta_F the root is y = 0 exactly
+    low = tau_f <= math.pi**2 / 4
+    out[low] = 0.0
+    act = np.flatnonzero(~big & ~low)
     ta = tau_f[act]
     lo, hi = np.zeros_like(ta), 2.0 * ta + 2.0
     ya = np.clip(out[act], lo, hi)
+    # Round 1, unguarded (the start of fold_y_start is within 5e-9): keep a Newton step that stays inside the
+    # bracket, moves y by less than y itself and is predicted final, or whose residual is at rounding level;
+    # every other element goes through the safeguarded rounds below from its start.
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        tv, d = _fold_tau_dtau(-np.expm1(-ya), np.exp(-ya))
+        f = tv - ta
+        step = f / d
+        new = ya - step
+        floor = np.abs(f) <= 2 * _EPS * ta  # residual at rounding level: y itself is the answer
+        ok = floor | ((np.abs(step) < ya) & (new < hi) & (FOLD_NEWTON_C_REL * step * step <= 0.125 * _EPS * new * new))
+    out[act[ok]] = np.where(floor, ya, new)[ok]
+    keep = ~ok
+    act, ta, ya, lo, hi = act[keep], ta[keep], ya[keep], lo[keep], hi[keep]
     for _ in range(100):
         if act.size == 0:
             break
@@ -641,9 +657,11 @@ def newton_fold_y(tau, y0):
         # converged: a Newton step with predicted successor below eps/8 relative, or the step or the bracket
         # is at rounding level, or the residual is (near Delta_F, where d tau/dy -> 0, the residual reaches
         # its rounding floor 2 eps tau long before the step does)
+        floor = np.abs(f) <= 2 * _EPS * ta
         with np.errstate(invalid="ignore"):
             done = ((FOLD_NEWTON_C_REL * step * step <= 0.125 * _EPS * new * new) & ~bad) \
-                | (np.abs(new - ya) <= 4 * _EPS * np.abs(new)) | (hi - lo <= 4 * _EPS * hi) | (np.abs(f) <= 2 * _EPS * ta)
+                | (np.abs(new - ya) <= 4 * _EPS * np.abs(new)) | (hi - lo <= 4 * _EPS * hi) | floor
+        new = np.where(floor, ya, new)  # at the residual's floor keep y (a bisection from there would move it)
         out[act[done]] = new[done]
         keep = ~done
         act, ta, ya, lo, hi = act[keep], ta[keep], new[keep], lo[keep], hi[keep]

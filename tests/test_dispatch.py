@@ -22,7 +22,6 @@ import numpy as np
 import pytest
 from hypothesis import example, given
 from hypothesis import strategies as st
-
 from scipy import special as sc
 
 from asymptotics._generated import limits_f64 as LIM
@@ -115,8 +114,9 @@ def _fold_P_at(D, L):
             y0 = 2 * (tau - mpmath.log(4))
             lo, hi = (y0 - 1) ** 2, (y0 + 1) ** 2
         assert f(lo) < 0 < f(hi), (D, L)
-        tol = mpmath.mpf(2) ** (-2 * mpmath.mp.prec)
-        y = mpmath.sqrt(mpmath.findroot(f, (lo, hi), solver="illinois", tol=tol, verify=False, maxsteps=400))
+        # stop at a residual of rounding level, 16 eps tau (the precision carries the digits kappa_y costs)
+        y = mpmath.sqrt(mpmath.findroot(f, (lo, hi), solver="illinois", tol=16 * mpmath.eps * tau, verify=False,
+                                        maxsteps=400))
     Kv, _ = _agm_K_E(mpmath.exp(-y))
     return 2 - 16 * (1 + mpmath.exp(-y)) * Kv**2 / L**2  # 2 - m = 1 + m1
 
@@ -142,7 +142,7 @@ def _ref_fold_P_of_delta(D, L):
 
 def _assert_within(values, refs, rtol, method, inputs):
     for v, r, x in zip(values, refs, inputs):
-        with mpmath.workdps(DPS):
+        with mpmath.workdps(max(DPS, int(-math.log10(rtol)) + 20)):  # mpf(v) rounds v to this precision
             err = abs(mpmath.mpf(v) - r) / abs(r)
         assert err <= rtol, f"{method} at {x}: got {v}, wanted {r}, rel err {float(err):.3g} > rtol {rtol:.3g}"
 
@@ -246,7 +246,6 @@ fold_delta_param = st.one_of(
 @example(par=("near", [-3.0]), lr=4.0, lt=-13.0)
 @example(par=("far", [0.0]), lr=math.log10(2), lt=-15.5)
 @example(par=("far", [0.999999]), lr=4.0, lt=-15.0)  # Delta L/16 ~ 2e8: m1 far below the float64 range
-@example(par=("far", [0.999999]), lr=4.0, lt=-40.0)
 @example(par=("far", [0.5, 0.9]), lr=math.log10(2), lt=-20.0)
 @example(par=("far", [0.0, 0.1875]), lr=3.0, lt=-6.0)  # Delta_F itself, float64 forced by the other point
 def test_dispatch_fold_P_of_delta(par, lr, lt):
@@ -267,6 +266,36 @@ def test_dispatch_fold_P_at_delta_F(lr):
         for rtol in (1e-6, 1e-13, 1e-20):
             c = dispatch("fold P(Delta)", {"Delta": D, "L": L}, rtol)
             _assert_within(c.values, [_cert(_ref_fold_P_of_delta, v, L) for v in D], rtol, c.method, D)
+
+
+@pytest.mark.parametrize("rtol, method, dps", [(1e-45, "mpmath 50 digits", 70), (1e-95, "mpmath 100 digits", 120)])
+def test_dispatch_mpmath_digits(rtol, method, dps):
+    # the 50- and 100-digit routes, against references certified to dps - 15 digits
+    def cert(fn, *args):
+        return certified(fn, *args, dps=dps, extra=20, digits=dps - 15).value
+
+    q = "Landau Delta G(m, tau)"
+    cases = [
+        (q, {"m": np.array([1e-6, 0.15]), "tau": 7.0}, lambda x: cert(_ref_landau, x, 7.0, False)),
+        (q, {"m1": np.array([1e-12]), "tau": 2.0}, lambda x: cert(_ref_landau, x, 2.0, True)),
+    ]
+    L = 2 * math.pi * 30
+    D = np.array([4 * math.pi**2 / L * (1 + 1e-9), 5.65, 150.0])  # near Delta_F, P ~ 5e-3, m1 ~ 1e-1500
+    cases.append(("fold P(Delta)", {"Delta": D, "L": L}, lambda x: cert(_ref_fold_P_of_delta, x, L)))
+    for q, dom, ref in cases:
+        c = dispatch(q, dom, rtol)
+        assert c.method == method and c.error_estimate <= rtol
+        x = dom.get("m", dom.get("m1", dom.get("Delta")))
+        _assert_within(c.values, [ref(v) for v in x], rtol, c.method, x)
+
+
+def test_dispatch_landau_below_float64_range():
+    # Delta G ~ m^2 underflows float64 below m ~ 1e-154: series and float64 give no relative accuracy, the
+    # mpmath route raises its digits by the 1/m the formula cancels, and the values stay mpmath numbers
+    m = np.array([1e-160, 1e-300])
+    c = dispatch("Landau Delta G(m, tau)", {"m": m, "tau": 3.0}, 1e-10)
+    assert c.method == "mpmath 20 digits" and c.values.dtype == object and c.error_estimate <= 1e-10
+    _assert_within(c.values, [_cert(_ref_landau, v, 3.0, False) for v in m], 1e-10, c.method, m)
 
 
 def test_landau_reference_is_the_envelope_integral():

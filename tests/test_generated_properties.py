@@ -173,7 +173,12 @@ def r_fold_y(tau):
     # Bracketed (Illinois): E K - tau grows like y^2 at small y, where a secant start stalls.
     y = mpmath.findroot(lambda yy: _ek_of_y(yy) - tau, (mpmath.mpf(10) ** -40, 2 * tau + 2), solver="illinois",
                         tol=mpmath.mpf(2) ** (-2 * mpmath.mp.prec), verify=False)
-    return mpmath.findroot(lambda yy: _ek_of_y(yy) - tau, y, tol=mpmath.mpf(2) ** (-2 * mpmath.mp.prec), verify=False)
+    y = mpmath.findroot(lambda yy: _ek_of_y(yy) - tau, y, tol=mpmath.mpf(2) ** (-2 * mpmath.mp.prec), verify=False)
+    # verify=False above: check the residual here, so that a stalled search cannot pass as a reference
+    # (E K is evaluated at m = 1 - exp(-y) rounded, so its own accuracy is 2^-prec exp(y) relative)
+    if not abs(_ek_of_y(y) - tau) <= mpmath.ldexp(tau, 20 - mpmath.mp.prec) * (1 + mpmath.exp(y)):
+        raise ArithmeticError(f"r_fold_y did not converge at tau = {tau}: y = {y}")
+    return y
 
 
 def kappa_y(y):
@@ -379,6 +384,22 @@ def test_fold_inversion(par, lr):
         _check({"Delta": Delta, "L": L, "kappa": kap_m}, m, m_ref, rtol * (1 + kap_m), atol)
     else:
         _check({"Delta": Delta, "L": L, "kappa": kap_m1}, m1, m1_ref, rtol * (1 + kap_m1), atol)
+
+
+@pytest.mark.parametrize("L", [4 * math.pi, 10.0, 7.3, 100.0, 1e4])
+def test_fold_inversion_at_delta_F(L):
+    # At Delta = Delta_F (the float64 4 pi^2/L) the fold has m = 0 in both backends (a bisection step from
+    # y = 0 was once returned there, m = 0.969); just above it m follows m = sqrt(8 t) (Eq. weak-localization
+    # series, leading term), t = L (Delta - Delta_F)/pi^2; below Delta_F by more than the rounding: an error.
+    DF = 4 * math.pi**2 / L
+    assert F.fold_m_m1_of_delta(DF, L) == (0.0, 1.0)
+    assert FM.fold_m_m1_of_delta(DF, L)[0] == 0
+    D = DF * (1 + 1e-9)
+    t = L * (D - DF) / math.pi**2
+    m, _ = F.fold_m_m1_of_delta(D, L)
+    assert abs(m / math.sqrt(8 * t) - 1) < 4 * math.sqrt(t), (m, t)  # next term -4 s^2 (relative ~ sqrt(2 t))
+    with pytest.raises(ValueError, match="Delta"):
+        F.fold_m_m1_of_delta(DF * (1 - 1e-12), L)
 
 
 # --------------------------------------------------------------------------- the mpmath modules (30 digits)

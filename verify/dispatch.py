@@ -11,14 +11,24 @@ used:
   factor that bounds the tail of a series whose terms fall at least
   geometrically, ``2/(1 - x)`` with ``x`` the ratio of successive terms'
   bound (``k^2`` for the small-k series, ``m`` for the small-m series), 4 for
-  the small-Delta/L series on ``Delta/L <= 1/9``, plus the float64 rounding
-  of the sum;
+  the small-Delta/L series on ``Delta/L <= 1/9``, 2 for the weak-localization
+  series on ``t <= 0.05``, plus the float64 rounding of the sum.  The Landau
+  coefficients ``c_j(tau) = beta_j pi^2 - alpha_j tau^2`` change sign at
+  different tau (c_2 = c_3 = 0 at tau^2 = 8 pi^2), so there the omitted terms
+  are bounded by ``(|beta_j| pi^2 + |alpha_j| tau^2) m^j``, which fall by m
+  (``|beta_j|``, ``|alpha_j|`` do not increase with j, checked through j = 21);
+  the last order, m^6, has no next truncation and bounds its first omitted
+  term by ``(|beta_6| pi^2 + |alpha_6| tau^2) m^7``;
 * the generated float64 code of :mod:`asymptotics._generated`, whose
-  estimate is the tolerance-table bound (8 eps) times the condition number
-  of the quantity, computed from the float64 value itself (for the fold load
-  kappa = |4 - P|/|P|, the size of its two terms over their sum);
+  estimate is the tolerance-table bound (8 eps, 4 eps for Delta G) times the
+  condition number of the quantity, computed from the float64 value itself
+  (for the fold load kappa = |4 - P|/|P|, the size of its two terms over
+  their sum; for Delta G the size of the generated formula's terms over
+  their sum, ~ 1/m; for P(Delta) ``kappa_P + |d log P/d log x| +
+  |d log P/d log Delta|``, the inversion's error carried through P);
 * the generated mpmath code at ``dps`` digits, ``dps`` raised by the digits
-  the condition number costs, estimate ``10^(3 - dps)``.
+  the condition number costs, estimate ``10^(3 - dps)`` (times the condition
+  number where the raised digits fall short of it).
 
 Quantities (each says whether it takes the modulus k or the parameter m):
 
@@ -29,6 +39,21 @@ Quantities (each says whether it takes the modulus k or the parameter m):
 ``"fold P(m)"``                  domain ``{"m": ..., "L": ...}``, parameter m
                                  in [0, 1) (or ``"m1"`` instead of ``"m"``)
 ``"fold Delta(m)"``              the same domain, Delta = 16 E K/L
+``"Landau Delta G(m, tau)"``     domain ``{"m": ..., "tau": ...}``, parameter
+                                 m in (0, 1) (or ``"m1"`` in (0, 1) instead of
+                                 ``"m"``), tau > 0; Eq. (Landau).  Series
+                                 ``landau_energy_series_m{2,3,4,6}`` for m <=
+                                 0.2 given as m; float64
+                                 ``landau_energy_of_m``; mpmath: the same
+                                 closed form in K, R_D
+``"fold P(Delta)"``              domain ``{"Delta": ..., "L": ...}``, Delta in
+                                 [Delta_F, L), Delta_F = 4 pi^2/L.  Series
+                                 ``fold_P_of_delta_series_t{1,2}`` for t =
+                                 L (Delta - Delta_F)/pi^2 <= 0.05; float64 and
+                                 mpmath ``fold_m_m1_of_delta`` then
+                                 ``fold_P_of_m`` (2 - Delta^2/16 where m1 is
+                                 below the float64 range or the working
+                                 precision)
 ==============================  =============================================
 
 Examples
@@ -37,6 +62,10 @@ Examples
 >>> c.method
 'series m^2'
 >>> dispatch("fold P(m)", {"m1": [1e-9], "L": 100.0}, 1e-12).method
+'generated float64'
+>>> dispatch("Landau Delta G(m, tau)", {"m": [1e-4], "tau": 5.0}, 1e-3).method
+'series m^2'
+>>> dispatch("fold P(Delta)", {"Delta": [20.0], "L": 50.0}, 1e-12).method
 'generated float64'
 """
 
@@ -47,8 +76,11 @@ from dataclasses import dataclass
 
 import mpmath
 import numpy as np
+import scipy.special
 
-from asymptotics._generated import fold_f64, fold_mp, periodic_f64, periodic_mp, series_f64
+from asymptotics._generated import fold_f64, fold_mp, limits_f64, periodic_f64, periodic_mp, series_f64
+from asymptotics._validate import check_delta_fold, checked, checked_parameter
+from asymptotics.jacobi import mpmath_ellipk
 
 __all__ = ["Choice", "QUANTITIES", "dispatch"]
 
@@ -197,6 +229,282 @@ def _fold_mp(dps, which):
     return run
 
 
+# --------------------------------------------------------------------------- Landau Delta G(m, tau)
+def _landau_args(dom):
+    """``(m, m1, tau)`` as broadcast float64 arrays; ``m`` is None when the complement ``m1`` is given."""
+    if "tau" not in dom:
+        raise ValueError("the domain of 'Landau Delta G(m, tau)' must hold 'tau' (tau > 0)")
+    tau = checked("tau", _as(dom, "tau"), 0.0, None, lo_open=True)
+    if "m1" in dom:
+        m1, tau = np.broadcast_arrays(checked("m1", _as(dom, "m1"), 0.0, 1.0, lo_open=True, hi_open=True), tau)
+        return None, m1, tau
+    if "m" not in dom:
+        raise ValueError("the domain of 'Landau Delta G(m, tau)' must hold the parameter 'm' in (0, 1) "
+                         "or its complement 'm1' in (0, 1)")
+    m, tau = np.broadcast_arrays(checked("m", _as(dom, "m"), 0.0, 1.0, lo_open=True, hi_open=True), tau)
+    return m, None, tau
+
+
+def _landau_terms(m, tau, K, R):
+    """Delta G and the size of its terms, ``(8/9) m sum_i |t_i| / (K (m - 2)^2)``, by the generated formula.
+
+    The formula of :func:`asymptotics._generated.limits_f64.landau_energy_of_m`
+    (generated from :func:`asymptotics.landau.landau_energy` with
+    ``E = K - (m/3) R_D(0, 1 - m, 1)``, DLMF 19.25.1):
+    ``Delta G = -(8/9) m (t_1 + ... + t_9) / (K (m - 2)^2)`` with the nine
+    terms below, ``K = K(m)``, ``R = R_D(0, 1 - m, 1)``.  Their sum cancels
+    to ``O(m)`` (``Delta G ~ (8 pi^2 - tau^2) m^2``), so the ratio of the
+    second output to ``|Delta G|`` is the condition number kappa ~ 1/m of the
+    formula.  Plain arithmetic: works on float64 arrays and on mpmath numbers.
+    """
+    K2, t2 = K * K, tau * tau
+    terms = (64 * R * K2 * m * m, -256 * R * K2 * m, 256 * R * K2, -4 * R * m * t2, 8 * R * t2,
+             192 * K2 * K * m, -384 * K2 * K, 9 * K * m * t2, -12 * K * t2)
+    pre = 8 * m / (9 * K * (m - 2) ** 2)
+    return -pre * sum(terms), pre * sum(abs(t) for t in terms)
+
+
+def _landau_parts(j):
+    """``(|beta_j| pi^2, |alpha_j|)`` of the coefficient ``c_j(tau) = beta_j pi^2 - alpha_j tau^2``.
+
+    Read from the generated ``limits_f64.landau_coefficient_j`` at tau = 1, 2
+    and checked at tau = 3 (the coefficients are linear in tau^2 for this
+    density; anything else raises ``ArithmeticError``).
+    """
+    c1, c2, c3 = (float(getattr(limits_f64, f"landau_coefficient_{j}")(t)) for t in (1.0, 2.0, 3.0))
+    alpha = (c1 - c2) / 3
+    beta = c1 + alpha
+    if abs(beta - 9 * alpha - c3) > 64 * EPS * (abs(beta) + 9 * abs(alpha)):
+        raise ArithmeticError(f"landau_coefficient_{j} is not linear in tau^2")
+    return abs(beta), abs(alpha)
+
+
+_LANDAU_ORDERS = (2, 3, 4, 6)
+_LANDAU_PARTS = [_landau_parts(j) for j in range(max(_LANDAU_ORDERS) + 1)]
+_LANDAU_M_MAX = 0.2
+# below this a float64 Delta G ~ m^2 is subnormal or zero: no relative accuracy left
+_TINY = float(np.finfo(float).tiny) / EPS
+
+
+def _rel_of_abs(v, bound):
+    """Max relative error of ``v`` given ``|v - exact| <= bound``: ``bound/(|v| - bound)`` (inf if |v| <= bound)."""
+    a = np.abs(v)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        rel = np.where((a > bound) & (a > _TINY), bound / (a - bound), np.inf)
+    return float(np.max(rel))
+
+
+def _landau_bound(m, tau, lo, hi):
+    """sum_{lo < j <= hi} (|beta_j| pi^2 + |alpha_j| tau^2) m^j: the omitted terms with their parts' sizes."""
+    return sum((b + a * tau**2) * m**j for j, (b, a) in enumerate(_LANDAU_PARTS) if lo < j <= hi)
+
+
+def _landau_series(order):
+    nxt = {2: 3, 3: 4, 4: 6}.get(order)
+
+    def run(dom):
+        m, _, tau = _landau_args(dom)
+        if m is None or np.max(m) > _LANDAU_M_MAX:  # small m given as m, m <= 0.2 (terms fall by m)
+            return None
+        lo = getattr(limits_f64, f"landau_energy_series_m{order}")(m, tau)
+        if nxt is not None:  # the next truncation minus this one, each coefficient's two parts in modulus
+            omitted = _landau_bound(m, tau, order, nxt)
+        else:  # no next truncation: the first omitted term is bounded by the last kept one's parts, times m
+            b, a = _LANDAU_PARTS[order]
+            omitted = (b + a * tau**2) * m ** (order + 1)
+        rounding = 16 * EPS * _landau_bound(m, tau, -1, order)  # Horner and the tau^2 in each coefficient
+        return lo, _rel_of_abs(lo, 2.0 / (1 - m) * omitted + rounding)
+
+    return run
+
+
+def _landau_f64(dom):
+    m, m1, tau = _landau_args(dom)
+    v = limits_f64.landau_energy_of_m(m, tau, m1=m1)
+    mm, mm1 = checked_parameter(m, m1, open_zero=True)
+    _, size = _landau_terms(mm, tau, scipy.special.ellipkm1(mm1), scipy.special.elliprd(0, mm1, 1))
+    # |error| <= 4 eps size (tests/tolerances.py ("Delta G", "landau", "generated"): 4 eps kappa; with this
+    # kappa measured 1.27 eps kappa at worst over 6000 log-uniform samples, m or m1 down to 1e-8, 1e-15), so
+    # relative to |Delta G| >= |v| - 4 eps size: 4 eps kappa / (1 - 4 eps kappa), kappa = size/|v|
+    return v, _rel_of_abs(v, 4 * EPS * size)
+
+
+def _landau_mp_point(m, m1, tau):
+    """Delta G at the ambient precision by the generated formula (:func:`_landau_terms`), mpmath K and R_D."""
+    tau = mpmath.mpf(tau)
+    if m1 is None:
+        m = mpmath.mpf(m)
+        m1 = 1 - m  # rounded: K(m) and R_D(0, m1, 1) are well conditioned in m1 near 1
+        K = mpmath.ellipk(m)
+    else:
+        m1 = mpmath.mpf(m1)
+        m = 1 - m1
+        K = mpmath_ellipk(m1=m1)  # from the exact complement
+    return _landau_terms(m, tau, K, mpmath.elliprd(0, m1, 1))
+
+
+def _extra_digits(kappa):
+    """Decimal digits a condition number costs (0 when it is unknown)."""
+    return math.ceil(math.log10(kappa)) if math.isfinite(kappa) and kappa > 1 else 0
+
+
+def _mp_conditioned(points, fn, dps, kappa0):
+    """Evaluate ``fn(*point) -> (value, size)`` at ``dps`` digits plus those the condition number costs.
+
+    kappa = size/|value| is the condition number of the evaluation; the digits
+    start from the float64 estimate ``kappa0`` and are raised while the
+    mpmath value shows a larger one (a value lost to cancellation is rounding
+    noise, whose kappa is ~ 10^digits: the digits at least double each time).
+    Error model: a few ulp of the working precision times kappa, estimated as
+    ``10^(3 - digits) kappa``; inf where 2000 more digits do not settle it.
+    """
+    vals, worst = [], 0.0
+    for pt, k0 in zip(points, kappa0):
+        extra, est = _extra_digits(float(k0)), math.inf
+        while True:
+            with mpmath.workdps(dps + extra):
+                v, size = fn(*pt)
+                kap = float(size / abs(v)) if v != 0 else math.inf
+            need = _extra_digits(kap)
+            if not math.isfinite(kap):
+                break
+            if need <= extra:
+                est = 10.0 ** (3 - dps - extra + math.log10(max(kap, 1.0)))  # in one power: 10^-extra underflows
+                break
+            if need > 2000:
+                break
+            extra = max(need, 2 * extra)
+        vals.append(v)
+        worst = max(worst, est)
+    return np.array(vals, dtype=object), worst
+
+
+def _landau_mp(dps):
+    def run(dom):
+        m, m1, tau = _landau_args(dom)
+        with np.errstate(all="ignore"):
+            v = limits_f64.landau_energy_of_m(m, tau, m1=m1)
+            mm, mm1 = checked_parameter(m, m1, open_zero=True)
+            size = _landau_terms(mm, tau, scipy.special.ellipkm1(mm1), scipy.special.elliprd(0, mm1, 1))[1]
+            kappa0 = np.where(np.abs(v) > 0, size / np.abs(v), np.inf)
+        par = (m1 if m is None else m).ravel()
+        pts = [(None, x, t) if m is None else (x, None, t) for x, t in zip(par, tau.ravel())]
+        return _mp_conditioned(pts, _landau_mp_point, dps, kappa0.ravel())
+
+    return run
+
+
+# --------------------------------------------------------------------------- fold P(Delta)
+_WEAK_T_MAX = 0.05
+
+
+def _fold_delta_args(dom):
+    """``(Delta, L)`` as broadcast float64 arrays, Delta in [Delta_F, L), Delta_F = 4 pi^2/L."""
+    L = checked("L", _as(dom, "L"), 0.0, None, lo_open=True)
+    D, L = np.broadcast_arrays(_as(dom, "Delta"), L)
+    check_delta_fold(D, L, 4 * np.pi**2 / L)
+    return D, L
+
+
+def _weak_series(order):
+    def run(dom):
+        D, L = _fold_delta_args(dom)
+        t = L * (D - 4 * np.pi**2 / L) / np.pi**2
+        if np.max(t) > _WEAK_T_MAX:
+            return None
+        lo = getattr(series_f64, f"fold_P_of_delta_series_t{order}")(D, L)
+        hi = getattr(series_f64, f"fold_P_of_delta_series_t{order + 1}")(D, L)
+        # p(t) = 8 + 6 t + (3/8) t^2 + (3/128) t^3 + 0 t^4 - (9/65536) t^5 ..., |c_j| < 0.15^j beyond
+        # (radius ~ 7): on t <= 0.05 the tail is below 1.01 of its first term, 2 leaves margin.  Measured
+        # against the mpmath inversion (400 points, t in [1e-8, 0.05], L/lambda in [2, 1e4]): the error is at
+        # most 1.0031 (t^1), 1.0003 (t^2) times the next truncation minus this one.  Rounding: 8 eps of P and
+        # the absolute error of t (4 eps) times dP/dt = 6 pi^2/L^2 (64 eps pi^2/L^2 with margin).
+        est = _rel_step(lo, hi, 2.0) + 8 * EPS + float(np.max(64 * EPS * np.pi**2 / L**2 / np.abs(lo)))
+        return lo, est
+
+    return run
+
+
+def _fold_P_delta_cond(D, L, m, m1, P):
+    """kappa_P + |d log P/d log x| + |d log P/d log Delta| on the fold branch (float64, per point).
+
+    ``kappa_P = (2 + |2 - P|)/|P|`` is the condition number of the formula
+    ``P = 2 + 16 (m - 2) K^2/L^2``; ``x`` is the accurate one of ``m`` (below
+    1/2) and ``m1``.  With ``dK/dm = R_D(0, 1, m1)/6`` and
+    ``dE/dm = -R_D(0, m1, 1)/6`` (DLMF 19.4.1, 19.25.1):
+    ``dP/dm = (16 K/L^2)(K - (2 - m) R_D(0, 1, m1)/3)`` and
+    ``dDelta/dm = (8/(3 L))(E R_D(0, 1, m1) - K R_D(0, m1, 1))``; both vanish
+    at m = 0, where (m < 1e-3) ``dP/dDelta = -(6 + (3/4) t + ...)/L`` of the
+    weak series is bounded by ``-(6 + t)/L``.  Where m1 underflows (m1 <
+    1e-290, Delta L/16 > 330) ``P = 2 - Delta^2/16`` to within m1 log(1/m1)
+    (DLMF 19.12.1-2) and ``dP/dDelta = -Delta/8``.
+    """
+    D, L, m, m1, P = np.broadcast_arrays(*(np.asarray(a, dtype=float) for a in (D, L, m, m1, P)))
+    big = m1 < 1e-290
+    ms, m1s = np.where(big, 0.5, m), np.where(big, 0.5, m1)
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        aP = np.abs(P)
+        kP = (2 + np.abs(2 - P)) / aP
+        K = scipy.special.ellipkm1(m1s)
+        rd1, rd2 = scipy.special.elliprd(0, m1s, 1), scipy.special.elliprd(0, 1, m1s)
+        E = K - ms * rd1 / 3
+        dPdm = 16 * K / L**2 * (K - (2 - ms) * rd2 / 3)
+        dDdm = 8 / (3 * L) * (E * rd2 - K * rd1)
+        t = np.abs(L * (D - 4 * np.pi**2 / L) / np.pi**2)
+        dPdD = np.where(ms < 1e-3, -(6 + t) / L, dPdm / dDdm)
+        cx = np.abs(np.where(ms < 0.5, ms, m1s) * dPdm) / aP
+        cD = np.abs(D * dPdD) / aP
+        cx = np.where(big, 0.0, cx)
+        cD = np.where(big, D**2 / 8 / aP, cD)
+        out = kP + cx + cD
+    return np.where(np.isfinite(out), out, np.inf)
+
+
+def _fold_P_delta_f64(D, L):
+    """P(Delta) in float64: fold_m_m1_of_delta then fold_P_of_m; 2 - Delta^2/16 where m1 underflows."""
+    m, m1 = fold_f64.fold_m_m1_of_delta(D, L)  # m = 0 at (a rounded) Delta_F
+    big = m1 < 1e-290  # Delta L/16 > 330: m1 log(1/m1) below 1e-287 (DLMF 19.12.1-2)
+    P = fold_f64.fold_P_of_m(m, L, m1=np.where(big, 0.5, m1))
+    return np.where(big, 2 - D**2 / 16, P), m, m1
+
+
+def _weak_f64(dom):
+    D, L = _fold_delta_args(dom)
+    P, m, m1 = _fold_P_delta_f64(D, L)
+    # inversion: x (m or m1) within 8 eps (1 + kappa_x) (tests/tolerances.py ("fold m(Delta)", ...)), kappa_x =
+    # |d log x/d log Delta|; the formula for P: 4 eps kappa_P (("fold P", ...)).  Propagated, with
+    # |d log P/d log x| kappa_x = |d log P/d log Delta|: 8 eps (kappa_P + |d log P/d log x| + |d log P/d log Delta|)
+    # (measured: at most 0.98 eps times the bracket, 1500 points over the branch, L/lambda in [2, 1e4])
+    return P, float(F64_REL * np.max(_fold_P_delta_cond(D, L, m, m1, P)))
+
+
+def _weak_mp_point(D, L):
+    """P(Delta) at the ambient precision with its condition (as ``(P, cond |P|)`` for :func:`_mp_conditioned`)."""
+    Dm, Lm = mpmath.mpf(D), mpmath.mpf(L)
+    tau = Dm * Lm / 16
+    if tau > 40:
+        # E K = tau with m1 ~ 16 exp(-2 tau): (2 - P)/(Delta^2/16) = (2 - m)/E^2 = 1 + O(m1 log(4/k')), below
+        # 20 exp(-2 tau) (tau + 3) (DLMF 19.12.1-2); used where that (times 2/|P|) is below the working
+        # precision (fold_mp's K(1 - m1) would need log2(1/m1) ~ 2.9 tau more bits)
+        P = 2 - Dm**2 / 16
+        if P != 0 and 20 * mpmath.exp(-2 * tau) * (tau + 3) * (2 + abs(2 - P)) / abs(P) < mpmath.eps / 1000:
+            return P, float(_fold_P_delta_cond(D, L, 1.0, 0.0, float(P))[()]) * abs(P)
+    m, m1 = fold_mp.fold_m_m1_of_delta(Dm, Lm)  # m = 0 at (a rounded) Delta_F
+    P = fold_mp.fold_P_of_m(m, Lm) if m < 0.5 else fold_mp.fold_P_of_m(None, Lm, m1=m1)
+    cond = _fold_P_delta_cond(D, L, float(m), float(m1), float(P))[()]
+    return P, float(cond) * abs(P)
+
+
+def _weak_mp(dps):
+    def run(dom):
+        D, L = _fold_delta_args(dom)
+        P, m, m1 = _fold_P_delta_f64(D, L)
+        kappa0 = _fold_P_delta_cond(D, L, m, m1, P)
+        return _mp_conditioned(list(zip(D.ravel(), L.ravel())), _weak_mp_point, dps, kappa0.ravel())
+
+    return run
+
+
 _MP_DIGITS = (20, 30, 50, 100)
 
 QUANTITIES = {
@@ -208,6 +516,10 @@ QUANTITIES = {
     + [("generated float64", _fold_f64("P"))] + [(f"mpmath {d} digits", _fold_mp(d, "P")) for d in _MP_DIGITS],
     "fold Delta(m)": [(f"series m^{o}", _fold_series(o, "Delta")) for o in (2, 3, 4, 6)]
     + [("generated float64", _fold_f64("Delta"))] + [(f"mpmath {d} digits", _fold_mp(d, "Delta")) for d in _MP_DIGITS],
+    "Landau Delta G(m, tau)": [(f"series m^{o}", _landau_series(o)) for o in _LANDAU_ORDERS]
+    + [("generated float64", _landau_f64)] + [(f"mpmath {d} digits", _landau_mp(d)) for d in _MP_DIGITS],
+    "fold P(Delta)": [(f"series t^{o}", _weak_series(o)) for o in (1, 2)]
+    + [("generated float64", _weak_f64)] + [(f"mpmath {d} digits", _weak_mp(d)) for d in _MP_DIGITS],
 }
 
 
@@ -227,15 +539,16 @@ def dispatch(quantity: str, domain: dict, rtol: float) -> Choice:
     -------
     Choice
         ``values`` (float64 array, or an object array of mpmath numbers when
-        the tolerance is below what float64 can hold), ``method`` and its
-        ``error_estimate`` (relative, max over the domain).
+        the tolerance is below what float64 can hold or a value lies outside
+        the normal float64 range), ``method`` and its ``error_estimate``
+        (relative, max over the domain).
 
     Raises
     ------
     ValueError
         For an unknown quantity, a tolerance that is not a finite number > 0,
-        input outside the quantity's domain (from the generated code), or a
-        tolerance no method reaches.
+        input outside the quantity's domain (naming the parameter and its
+        range), or a tolerance no method reaches.
 
     Examples
     --------
@@ -254,6 +567,10 @@ def dispatch(quantity: str, domain: dict, rtol: float) -> Choice:
         vals, est = res
         if est <= rtol:
             if vals.dtype == object and rtol >= 4 * EPS:
-                vals = np.array([float(v) for v in vals])
+                f = np.array([float(v) for v in vals])
+                # kept as mpmath numbers where float64 would overflow or lose digits to underflow
+                if all(math.isfinite(x) and (x == 0) == (v == 0) and (x == 0 or abs(x) >= _TINY * EPS)
+                       for x, v in zip(f, vals)):
+                    vals = f
             return Choice(vals, name, est)
     raise ValueError(f"no method reaches rtol = {rtol!r} for {quantity!r}")
