@@ -485,6 +485,28 @@ class _KernelPrinter(JacobiNumericPrinter):
             return "%s(%s, %s)[%d]" % (fmt("asymptotics.numeric.ellipj_kernel"), pr(expr.args[0]), comp, idx)
         raise TypeError(f"{expr} must be hoisted (E) or has no float64 kernel")
 
+    def _print_Pow(self, expr, rational=False):
+        """Integer powers 3..8 (and their reciprocals) as products of squares.
+
+        NumPy computes ``x**2`` as a multiplication but ``x**3``, ``x**4`` with
+        ``pow`` (2.2 ns against 0.4 ns per element here), so ``q**4`` is
+        printed ``(q**2)**2`` and ``x**3`` as ``x**2*x``; each extra rounding
+        is 0.5 eps relative.
+        """
+        b, e = expr.as_base_exp()
+        if e.is_Integer and 3 <= abs(int(e)) <= 8 and not b.is_number:
+            n, base = abs(int(e)), self.parenthesize(b, sp.printing.precedence.PRECEDENCE["Pow"])
+            factors, sq = [], base
+            while n:
+                if n & 1:
+                    factors.append(sq)
+                n >>= 1
+                if n:
+                    sq = f"({sq})**2" if sq != base else f"{base}**2"
+            code = "*".join(factors)
+            return f"(1/({code}))" if e < 0 else (f"({code})" if len(factors) > 1 else code)
+        return super()._print_Pow(expr, rational=rational)
+
     _print_sn = _print_cn = _print_dn = _print_am = _print_jacobi_epsilon = _print_elliptic
     _print_K = _print_E = _print_elliptic
     _print_elliptic_k = _print_elliptic_e = _print_elliptic_f = _print_elliptic

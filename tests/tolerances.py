@@ -65,7 +65,7 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     # times a condition number ~3 kappa with respect to K).
     ("Delta/L", "periodic", "generated"): (5 * EPS, 0.0, "R_D form; measured 2.4 eps"),
     ("k(Delta)", "periodic", "generated"): (5 * EPS, 0.0, "Newton from the series; measured 1.52 eps"),
-    ("P", "periodic", "generated"): (6 * EPS, 0.0, "times kappa; measured 3.3 eps kappa"),
+    ("P", "periodic", "generated"): (6 * EPS, 0.0, "times kappa; measured 3.59 eps kappa (q**4 as (q**2)**2)"),
     ("2-P", "periodic", "generated"): (6 * EPS, 0.0, "(2m - Y^2)/(1 + Y) form, times kappa; measured 3.96 eps kappa"),
     ("P(Delta)", "periodic", "generated"): (6 * EPS, 0.0, "k(Delta) then P; measured 1.5 eps"),
     ("profile", "periodic", "generated"): (4 * EPS, 4 * EPS, "atol per unit A (1 + |u|); measured 0.74 eps"),

@@ -47,7 +47,7 @@ def _landau_energy_of_m(m, m1, tau):
     """Kernel of :func:`landau_energy_of_m` on validated float64 arrays (no checks)."""
     _f0 = scipy.special.elliprd(0, m1, 1)
     _f1 = scipy.special.ellipkm1(m1)
-    return -8/9*m*(64*_f0*_f1**2*m**2 - 256*_f0*_f1**2*m + 256*_f0*_f1**2 - 4*_f0*m*tau**2 + 8*_f0*tau**2 + 192*_f1**3*m - 384*_f1**3 + 9*_f1*m*tau**2 - 12*_f1*tau**2)/(_f1*(m - 2)**2)
+    return -8/9*m*(64*_f0*_f1**2*m**2 - 256*_f0*_f1**2*m + 256*_f0*_f1**2 - 4*_f0*m*tau**2 + 8*_f0*tau**2 + 192*(_f1*_f1**2)*m - 384*(_f1*_f1**2) + 9*_f1*m*tau**2 - 12*_f1*tau**2)/(_f1*(m - 2)**2)
 
 
 def landau_coefficient_0(tau):

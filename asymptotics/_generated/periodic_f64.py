@@ -35,7 +35,7 @@ def _periodic_P_of_k(k, L, n):
     """Kernel of :func:`periodic_P_of_k` on validated float64 arrays (no checks)."""
     m1 = (1.0 - k) * (1.0 + k)  # exact to rounding as k -> 1
     q = 2*n*scipy.special.ellipkm1(m1)/L
-    return (-2*k**2 + q**4 + 1)/q**2
+    return (-2*k**2 + (q**2)**2 + 1)/q**2
 
 
 def periodic_P_commensurate_of_k(k, L):
@@ -53,7 +53,7 @@ def _periodic_P_commensurate_of_k(k, L):
     """Kernel of :func:`periodic_P_commensurate_of_k` on validated float64 arrays (no checks)."""
     m1 = (1.0 - k) * (1.0 + k)  # exact to rounding as k -> 1
     q = 2*scipy.special.ellipkm1(m1)/numpy.pi
-    return (-2*k**2 + q**4 + 1)/q**2
+    return (-2*k**2 + (q**2)**2 + 1)/q**2
 
 
 def periodic_two_minus_P_commensurate_of_k(k, L):
