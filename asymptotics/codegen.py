@@ -310,7 +310,7 @@ def _fold_specs():
              ["s", "m", "L"], "m", comp(h)),
         Spec("fold_m_m1_of_delta", "Delta, L",
              "The PARAMETER m and its complement m1 at displacement Delta in [Delta_F, L), Delta_F = 4 pi^2/L: "
-             "Newton in y = -log(m1) (asymptotics.rewrites.newton_fold_y, or newton_fold_y_mp) from a "
+             "Newton in y = -log(m1) (asymptotics.rewrites.fold_m_m1_of_tau, or newton_fold_y_mp) from a "
              "Chebyshev fit of y/sqrt(t), t = L (Delta - Delta_F)/pi^2, for t <= 8 (float64; mpmath: the "
              "weak-localization series m = sqrt(8 t) + ... for t < 0.05) or from the large-tau expansion of "
              "m1 ~ 16 exp(-Delta L/8). Returns (m, m1).",
@@ -319,8 +319,7 @@ def _fold_specs():
                            "t = L * (Delta - ({DF})) / numpy.pi**2",
                            "# start: Chebyshev fit of y/sqrt(t) (asymptotics.rewrites.fold_start_chebyshev), degree "
                            f"{FOLD_START_DEGREE} on sqrt(t) <= {FOLD_START_S}",
-                           f"y0 = fold_y_start(tau, t, {fold_start_chebyshev()!r}, {FOLD_START_S!r})",
-                           "return newton_fold_y(tau, y0)"],
+                           f"return fold_m_m1_of_tau(tau, t, {fold_start_chebyshev()!r}, {FOLD_START_S!r})"],
                    "mp": ["tau = Delta / ({scale})",
                           "tn = max(L * (Delta - ({DF})) / mpmath.pi**2, 0)  # < 0 by rounding at Delta_F",
                           "if tn < 0.05:",
@@ -698,7 +697,7 @@ def render() -> dict:
         lines += [f"import {mod}" for mod in imports]
         lines += ["", _VALIDATE_IMPORT]
         if backend == "f64":
-            lines += ["from asymptotics.rewrites import fold_y_start, newton_fold_y, newton_periodic_m  # noqa: F401"]
+            lines += ["from asymptotics.rewrites import fold_m_m1_of_tau, newton_fold_y, newton_periodic_m  # noqa: F401"]
         else:
             lines += ["from asymptotics.rewrites import newton_fold_y_mp, newton_periodic_m_mp  # noqa: F401"]
         lines += ["", f"__all__ = {[spc.name for spc in specs]!r}"]

@@ -82,6 +82,7 @@ __all__ = [
     "newton_periodic_m",
     "newton_fold_y",
     "fold_y_start",
+    "fold_m_m1_of_tau",
     "fold_start_chebyshev",
     "newton_periodic_m_mp",
     "newton_fold_y_mp",
@@ -558,6 +559,22 @@ def fold_start_chebyshev(degree: int = FOLD_START_DEGREE, S: float = FOLD_START_
     return tuple(coeffs)
 
 
+def _fold_y_start_core(tau, t, coeffs, S):
+    """:func:`fold_y_start` on flat arrays with pi^2/4 < tau <= 40 (no shortcut cases)."""
+    sv = np.sqrt(np.maximum(t, 0.0))  # t < 0 by rounding at Delta_F
+    y = np.empty_like(sv)
+    mid = sv <= S
+    sm = sv[mid]
+    y[mid] = np.polynomial.chebyshev.chebval(2.0 * sm / S - 1.0, coeffs) * sm
+    far = ~mid
+    tf = tau[far]
+    lam = tf
+    for _ in range(2):
+        lam = tf - 16.0 * np.exp(-2.0 * lam) * ((lam - 1.0) / 4.0 + lam * (lam - 0.5) / 2.0)
+    y[far] = 2.0 * (lam - math.log(4.0))
+    return y
+
+
 def fold_y_start(tau, t, coeffs, S=FOLD_START_S):
     """Start y0 of :func:`newton_fold_y`: the Chebyshev fit for sqrt(t) <= S, else the large-tau expansion.
 
@@ -565,70 +582,25 @@ def fold_y_start(tau, t, coeffs, S=FOLD_START_S):
     ``g = (Lambda - 1)/4 + Lambda (Lambda - 1/2)/2`` (from K and E to first
     order in m1, DLMF 19.12.1), ``m1 = 16 exp(-2 Lambda)``, solved by two
     fixed-point passes from ``Lambda = tau``; ``y = 2 (Lambda - log 4)``
-    (relative error 9e-11 at t = 8, 6e-15 at t = 12).
+    (relative error 9e-11 at t = 8, 6e-15 at t = 12).  Above tau = 40,
+    ``y = 2 (tau - log 4)`` (exact in float64); at or below pi^2/4, 0.
     """
     tau = np.asarray(tau, dtype=float)
     t = np.asarray(t, dtype=float) + 0 * tau
     shape = t.shape
     t, tau = t.ravel(), np.broadcast_to(tau, shape).ravel()
-    sv = np.sqrt(np.maximum(t, 0.0))  # t < 0 by rounding at Delta_F
-    y = np.empty_like(sv)
-    mid = sv <= S
-    if np.any(mid):
-        sm = sv[mid]
-        y[mid] = np.polynomial.chebyshev.chebval(2.0 * sm / S - 1.0, coeffs) * sm
-    # tau > 40: 16 exp(-2 tau) g < 1e-31, y = 2 (tau - log 4) exactly in float64 (newton_fold_y's shortcut)
-    top = ~mid & (tau > 40.0)
-    y[top] = 2.0 * (tau[top] - math.log(4.0))
-    far = ~mid & ~top
-    if np.any(far):
-        tf = tau[far]
-        lam = tf
-        for _ in range(2):
-            lam = tf - 16.0 * np.exp(-2.0 * lam) * ((lam - 1.0) / 4.0 + lam * (lam - 0.5) / 2.0)
-        y[far] = 2.0 * (lam - math.log(4.0))
+    y = np.where(tau > 40.0, 2.0 * (tau - math.log(4.0)), 0.0)
+    act = np.flatnonzero((tau > math.pi**2 / 4) & (tau <= 40.0))
+    y[act] = _fold_y_start_core(tau[act], t[act], coeffs, S)
     return y.reshape(shape)
 
 
-def newton_fold_y(tau, y0):
-    """Solve E(m) K(m) = tau for y = -log(1 - m) by safeguarded Newton from ``y0``.
-
-    Works in y so that m1 = exp(-y) is exact when m is within 1e-300 of 1;
-    m = -expm1(-y).  The bracket is [0, 2 tau + 2] (E K = pi^2/4 at y = 0 and
-    E K > y/2 for large y).  Each element stops at the first Newton step
-    whose successor is predicted below eps/8 (``FOLD_NEWTON_C_REL``), or
-    when its step, bracket or residual reaches rounding level; only the
-    elements still running are evaluated in the next round.  Returns
-    ``(m, m1)``.
-
-    Parameters
-    ----------
-    tau : ndarray
-        Delta L/16 > pi^2/4.  Already validated (a kernel).
-    y0 : ndarray
-        Start (:func:`fold_y_start`).
-
-    Returns
-    -------
-    (m, m1) : tuple of ndarray
-        m1 underflows to 0 for tau > 372 (m within 1e-323 of 1).
-    """
-    tau_in = np.asarray(tau, dtype=float)
-    y_full = np.asarray(y0, dtype=float) + 0 * tau_in
-    shape = y_full.shape
-    tau_f = np.broadcast_to(tau_in, shape).ravel()
-    # Above tau = 40, E = 1 and K = log(4/k') to within m1 log(m1) ~ 1e-33 (DLMF 19.12.1),
-    # so y = 2 (tau - log 4) exactly in float64; this also covers m1 below the
-    # underflow threshold (tau > 372), where K(1 - m1) cannot be evaluated.
-    big = tau_f > 40.0
-    out = np.where(big, 2.0 * (tau_f - math.log(4.0)), y_full.ravel())
-    # E K >= pi^2/4 = E K at y = 0: at (a rounded) Delta_F the root is y = 0 exactly
-    low = tau_f <= math.pi**2 / 4
-    out[low] = 0.0
-    act = np.flatnonzero(~big & ~low)
-    ta = tau_f[act]
+def _fold_newton_core(ta, ya):
+    """Newton in y on flat arrays with pi^2/4 < tau <= 40; returns y (see :func:`newton_fold_y`)."""
+    out = np.empty_like(ya)
+    act = np.arange(ya.size)
     lo, hi = np.zeros_like(ta), 2.0 * ta + 2.0
-    ya = np.clip(out[act], lo, hi)
+    ya = np.clip(ya, lo, hi)
     # Round 1, unguarded (the start of fold_y_start is within 5e-9): keep a Newton step that stays inside the
     # bracket, moves y by less than y itself and is predicted final, or whose residual is at rounding level;
     # every other element goes through the safeguarded rounds below from its start.
@@ -639,7 +611,9 @@ def newton_fold_y(tau, y0):
         new = ya - step
         floor = np.abs(f) <= 2 * _EPS * ta  # residual at rounding level: y itself is the answer
         ok = floor | ((np.abs(step) < ya) & (new < hi) & (FOLD_NEWTON_C_REL * step * step <= 0.125 * _EPS * new * new))
-    out[act[ok]] = np.where(floor, ya, new)[ok]
+    if np.all(ok):
+        return np.where(floor, ya, new)
+    out[ok] = np.where(floor, ya, new)[ok]
     keep = ~ok
     act, ta, ya, lo, hi = act[keep], ta[keep], ya[keep], lo[keep], hi[keep]
     for _ in range(100):
@@ -666,7 +640,68 @@ def newton_fold_y(tau, y0):
         keep = ~done
         act, ta, ya, lo, hi = act[keep], ta[keep], new[keep], lo[keep], hi[keep]
     out[act] = ya  # not reached in practice (100 rounds)
-    y = out.reshape(shape)
+    return out
+
+
+def _fold_split(tau):
+    """``(y, act)``: y set where tau > 40 (2 (tau - log 4)) or tau <= pi^2/4 (0), ``act`` the other indices."""
+    y = np.where(tau > 40.0, 2.0 * (tau - math.log(4.0)), 0.0)
+    # Above tau = 40, E = 1 and K = log(4/k') to within m1 log(m1) ~ 1e-33 (DLMF 19.12.1), so
+    # y = 2 (tau - log 4) exactly in float64; this also covers m1 below the underflow threshold
+    # (tau > 372), where K(1 - m1) cannot be evaluated.  E K >= pi^2/4 = E K at y = 0: at (a rounded)
+    # Delta_F the root is y = 0 exactly.
+    return y, np.flatnonzero((tau > math.pi**2 / 4) & (tau <= 40.0))
+
+
+def newton_fold_y(tau, y0):
+    """Solve E(m) K(m) = tau for y = -log(1 - m) by safeguarded Newton from ``y0``.
+
+    Works in y so that m1 = exp(-y) is exact when m is within 1e-300 of 1;
+    m = -expm1(-y).  The bracket is [0, 2 tau + 2] (E K = pi^2/4 at y = 0 and
+    E K > y/2 for large y).  Each element stops at the first Newton step
+    whose successor is predicted below eps/8 (``FOLD_NEWTON_C_REL``), or
+    when its step, bracket or residual reaches rounding level; only the
+    elements still running are evaluated in the next round.  Returns
+    ``(m, m1)``.
+
+    Parameters
+    ----------
+    tau : ndarray
+        Delta L/16 >= pi^2/4 (at pi^2/4 and below, m = 0).  Already validated (a kernel).
+    y0 : ndarray
+        Start (:func:`fold_y_start`).
+
+    Returns
+    -------
+    (m, m1) : tuple of ndarray
+        m1 underflows to 0 for tau > 372 (m within 1e-323 of 1).
+    """
+    tau_in = np.asarray(tau, dtype=float)
+    y_full = np.asarray(y0, dtype=float) + 0 * tau_in
+    shape = y_full.shape
+    tau_f = np.broadcast_to(tau_in, shape).ravel()
+    y, act = _fold_split(tau_f)
+    y[act] = _fold_newton_core(tau_f[act], y_full.ravel()[act])
+    y = y.reshape(shape)
+    return -np.expm1(-y), np.exp(-y)
+
+
+def fold_m_m1_of_tau(tau, t, coeffs, S=FOLD_START_S):
+    """``(m, m1)`` with E K = tau: :func:`fold_y_start` and :func:`newton_fold_y` fused.
+
+    The kernel of the generated ``fold_m_m1_of_delta`` (``tau = Delta L/16``,
+    ``t = L (Delta - Delta_F)/pi^2``, ``coeffs`` from
+    :func:`fold_start_chebyshev`): the shortcut cases are split off once and
+    the start and the Newton rounds run on the same compressed arrays.
+    """
+    tau = np.asarray(tau, dtype=float)
+    t = np.asarray(t, dtype=float) + 0 * tau
+    shape = t.shape
+    t, tau = t.ravel(), np.broadcast_to(tau, shape).ravel()
+    y, act = _fold_split(tau)
+    ta = tau[act]
+    y[act] = _fold_newton_core(ta, _fold_y_start_core(ta, t[act], coeffs, S))
+    y = y.reshape(shape)
     return -np.expm1(-y), np.exp(-y)
 
 

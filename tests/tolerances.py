@@ -72,7 +72,7 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     ("fold P", "fold", "generated"): (4 * EPS, 0.0, "times kappa; measured 2.2 eps kappa"),
     ("fold Delta", "fold", "generated"): (8 * EPS, 0.0, "Delta and xi; measured 1.7 eps (E by ellipe_kernel)"),
     ("profile", "fold", "generated"): (4 * EPS, 4 * EPS, "atol per unit A0 (1 + K); measured 0.68 eps"),
-    ("fold m(Delta)", "fold", "generated"): (8 * EPS, 0.0, "times (1 + kappa); measured 2.06 eps (1 + kappa)"),
+    ("fold m(Delta)", "fold", "generated"): (8 * EPS, 0.0, "times (1 + kappa); measured 2.70 eps (1 + kappa)"),
     # The generated mpmath modules at 30 digits against references certified at 50 and 70 digits:
     # forward quantities (times 1 + kappa where stated) and the two inversions.
     ("forward", "any", "mp30"): (1e-28, 0.0, "30-digit evaluation, 2 digits margin; measured 3.1e-31"),

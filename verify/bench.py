@@ -562,6 +562,7 @@ def _ratio_to_scipy(n_big, repeats):
     kk, km1 = k * k, (1 - k) * (1 + k)
     t = rng.uniform(1e-6, 1 / 9, n_big)
     Dv = 4 * math.pi**2 / 100.0 * (1 + rng.uniform(1e-6, 30.0, n_big))
+    yv = -np.log(m1)
     pairs = [
         ("periodic Delta/L(k)", "ellipk + elliprd (the R_D form)", lambda: periodic_f64.periodic_delta_over_L_of_k(k),
          lambda: (sc.ellipk(kk), sc.elliprd(0.0, km1, 1.0))),
@@ -586,8 +587,10 @@ def _ratio_to_scipy(n_big, repeats):
          lambda: (sc.ellipkm1(m1), sc.elliprd(0.0, m1, 1.0))),
         ("periodic k(Delta) [inversion]", "ellipkm1 + elliprd (one forward evaluation)",
          lambda: periodic_f64.periodic_k_of_delta(t * Lc, Lc), lambda: (sc.ellipkm1(km1), sc.elliprd(0.0, km1, 1.0))),
-        ("fold m(Delta) [inversion]", "ellipkm1 + ellipe (one forward evaluation = one Newton step's calls)",
+        ("fold m(Delta) [inversion]", "ellipkm1 + ellipe (one forward evaluation)",
          lambda: fold_f64.fold_m_m1_of_delta(Dv, L), lambda: (sc.ellipkm1(m1), sc.ellipe(mm))),
+        ("fold m(Delta) [inversion]", "exp + expm1 + ellipkm1 + ellipe (one Newton step in y = -log m1)",
+         lambda: fold_f64.fold_m_m1_of_delta(Dv, L), lambda: (sc.ellipkm1(np.exp(-yv)), sc.ellipe(-np.expm1(-yv)))),
     ]
     rows = []
     for qn, calls, gen, bare in pairs:

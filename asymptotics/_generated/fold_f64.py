@@ -15,7 +15,7 @@ from asymptotics._validate import (  # noqa: F401
     check_commensurate, check_delta_below_L, check_delta_fold, check_finite, check_interval,
     check_positive_int, checked, checked_parameter,
 )
-from asymptotics.rewrites import fold_y_start, newton_fold_y, newton_periodic_m  # noqa: F401
+from asymptotics.rewrites import fold_m_m1_of_tau, newton_fold_y, newton_periodic_m  # noqa: F401
 
 __all__ = ['fold_P_of_m', 'fold_delta_of_m', 'fold_xi_of_m', 'fold_profile_of_m', 'fold_m_m1_of_delta']
 
@@ -84,7 +84,7 @@ def _fold_profile_of_m(m, m1, s, L):
 
 
 def fold_m_m1_of_delta(Delta, L):
-    """The PARAMETER m and its complement m1 at displacement Delta in [Delta_F, L), Delta_F = 4 pi^2/L: Newton in y = -log(m1) (asymptotics.rewrites.newton_fold_y, or newton_fold_y_mp) from a Chebyshev fit of y/sqrt(t), t = L (Delta - Delta_F)/pi^2, for t <= 8 (float64; mpmath: the weak-localization series m = sqrt(8 t) + ... for t < 0.05) or from the large-tau expansion of m1 ~ 16 exp(-Delta L/8). Returns (m, m1).
+    """The PARAMETER m and its complement m1 at displacement Delta in [Delta_F, L), Delta_F = 4 pi^2/L: Newton in y = -log(m1) (asymptotics.rewrites.fold_m_m1_of_tau, or newton_fold_y_mp) from a Chebyshev fit of y/sqrt(t), t = L (Delta - Delta_F)/pi^2, for t <= 8 (float64; mpmath: the weak-localization series m = sqrt(8 t) + ... for t < 0.05) or from the large-tau expansion of m1 ~ 16 exp(-Delta L/8). Returns (m, m1).
 
     Generated from: ``{DF: 4*pi**2/L, scale: 16/L, start: sqrt(tn)*(sqrt(tn)*(sqrt(tn)*(-25*sqrt(tn)/8 + 89*sqrt(2)/32) - 4) + 2*sqrt(2))}``.
     """
@@ -99,5 +99,4 @@ def _fold_m_m1_of_delta(Delta, L):
     tau = Delta / (16/L)
     t = L * (Delta - (4*numpy.pi**2/L)) / numpy.pi**2
     # start: Chebyshev fit of y/sqrt(t) (asymptotics.rewrites.fold_start_chebyshev), degree 14 on sqrt(t) <= 2.83
-    y0 = fold_y_start(tau, t, (3.3611887089850434, 0.7163758851252386, 0.18441228101831236, -0.00238036499790964, -0.003983543562021541, -0.0006335707790591121, 0.0002524197214969274, 7.883923978892185e-05, -9.661271025538232e-06, -8.875150694771527e-06, -5.956166039627239e-07, 7.957689255791099e-07, 2.0676163253421383e-07, -4.637887727680635e-08, -3.423350368603468e-08), 2.83)
-    return newton_fold_y(tau, y0)
+    return fold_m_m1_of_tau(tau, t, (3.3611887089850434, 0.7163758851252386, 0.18441228101831236, -0.00238036499790964, -0.003983543562021541, -0.0006335707790591121, 0.0002524197214969274, 7.883923978892185e-05, -9.661271025538232e-06, -8.875150694771527e-06, -5.956166039627239e-07, 7.957689255791099e-07, 2.0676163253421383e-07, -4.637887727680635e-08, -3.423350368603468e-08), 2.83)
