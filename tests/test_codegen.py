@@ -10,6 +10,7 @@ random points with mpmath.
 from __future__ import annotations
 
 import difflib
+import math
 import random
 import re
 from pathlib import Path
@@ -180,6 +181,15 @@ def test_fold_newton_constant_and_start():
     # The start is within 5e-9 relative (one Newton step then ends below eps/8 with that constant:
     # (5e-9)^2 <= eps/8): against mpmath findroot of E K = tau, independent of the Chebyshev fit's own solver.
     co = rewrites.fold_start_chebyshev()
+    # Above FOLD_START_EXACT_TAU the start is used without a Newton step: within 1 eps of the root there.
+    from asymptotics.jacobi import mpmath_ellipe, mpmath_ellipk
+
+    for tv in (rewrites.FOLD_START_EXACT_TAU, 12.7, 15.0, 21.3, 33.3, 39.99):
+        with mpmath.workdps(40):
+            yref = mpmath.findroot(lambda y: mpmath_ellipe(m1=mpmath.exp(-y)) * mpmath_ellipk(m1=mpmath.exp(-y)) - tv,
+                                   2 * (mpmath.mpf(tv) - mpmath.log(4)))
+        y0 = float(rewrites.fold_y_start(tv, 16 * tv / math.pi**2 - 4, co))
+        assert abs(y0 - float(yref)) <= 2.2e-16 * float(yref), (tv, y0, yref)
     for t in (1e-6, 1e-3, 0.05, 0.3, 1.0, 2.5, 5.0, 7.9, 8.1, 12.0, 30.0):
         with mpmath.workdps(30):
             tv = mpmath.pi**2 * (mpmath.mpf(t) + 4) / 16
