@@ -712,8 +712,11 @@ def fold_m_m1_of_tau(tau, t, coeffs, S=FOLD_START_S):
     newton = ta < FOLD_START_EXACT_TAU  # above it the start is y itself to rounding
     ys[newton] = _fold_newton_core(ta[newton], ys[newton])
     y[act] = ys
-    y = y.reshape(shape)
-    return -np.expm1(-y), np.exp(-y)
+    m1 = np.exp(-y)
+    m = 1.0 - m1  # exact where m1 <= 1/2 (Sterbenz); below, m from expm1 (relative accuracy as m -> 0)
+    small = y < 0.7
+    m[small] = -np.expm1(-y[small])
+    return m.reshape(shape)[()], m1.reshape(shape)[()]
 
 
 # --------------------------------------------------------------------------- mpmath Newton kernels
