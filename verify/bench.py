@@ -563,6 +563,7 @@ def _ratio_to_scipy(n_big, repeats):
     t = rng.uniform(1e-6, 1 / 9, n_big)
     Dv = 4 * math.pi**2 / 100.0 * (1 + rng.uniform(1e-6, 30.0, n_big))
     yv = -np.log(m1)
+    Dn = 4 * math.pi**2 / 100.0 * (1 + rng.uniform(1e-6, 2.0, n_big))  # t = 4 (Delta/Delta_F - 1) <= 8
     pairs = [
         ("periodic Delta/L(k)", "ellipk + elliprd (the R_D form)", lambda: periodic_f64.periodic_delta_over_L_of_k(k),
          lambda: (sc.ellipk(kk), sc.elliprd(0.0, km1, 1.0))),
@@ -591,6 +592,9 @@ def _ratio_to_scipy(n_big, repeats):
          lambda: fold_f64.fold_m_m1_of_delta(Dv, L), lambda: (sc.ellipkm1(m1), sc.ellipe(mm))),
         ("fold m(Delta) [inversion]", "exp + expm1 + ellipkm1 + ellipe (one Newton step in y = -log m1)",
          lambda: fold_f64.fold_m_m1_of_delta(Dv, L), lambda: (sc.ellipkm1(np.exp(-yv)), sc.ellipe(-np.expm1(-yv)))),
+        ("fold m(Delta) [inversion], t <= 8 (start + one Newton step everywhere)",
+         "exp + expm1 + ellipkm1 + ellipe (one Newton step in y = -log m1)",
+         lambda: fold_f64.fold_m_m1_of_delta(Dn, L), lambda: (sc.ellipkm1(np.exp(-yv)), sc.ellipe(-np.expm1(-yv)))),
     ]
     rows = []
     for qn, calls, gen, bare in pairs:
