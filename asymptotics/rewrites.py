@@ -539,7 +539,7 @@ FOLD_START_EXACT_TAU = 12.0
 
 @lru_cache(maxsize=None)
 def fold_start_chebyshev(degree: int = FOLD_START_DEGREE, S: float = FOLD_START_S) -> tuple:
-    """Chebyshev coefficients of y(s)/s on s in [0, S], s = sqrt(t), t = 16 tau/pi^2 - 4, for the start of :func:`newton_fold_y`.
+    """Chebyshev coefficients of y(s)/s on [0, S], s = sqrt(t), t = 16 tau/pi^2 - 4: the start of the fold inversion.
 
     ``y = -log(m1)`` solves ``E K = tau`` (:func:`newton_fold_y_mp` at 30
     digits) at the ``degree + 1`` Chebyshev points of the first kind, and the

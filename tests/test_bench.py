@@ -46,7 +46,7 @@ def test_every_method_family_is_in_the_table(report):
 def test_generated_float64_is_accurate_where_well_conditioned(report):
     # within a few ulp against the 50-digit references: 4 eps (measured <= 2 eps); the profiles' error is
     # relative to the amplitude and grows like eps |u| (|u| <= 29 here; tolerances.py: 4 eps (1 + |u|)),
-    # so 64 eps; the Landau exact form cancels like 1/m^2 and is excluded (its kappa is in the property tests)
+    # so 64 eps; the Landau exact form cancels like 10/m and is excluded (its kappa is in the property tests)
     _, rows = report
     eps = 2.0**-52
     for r in rows:

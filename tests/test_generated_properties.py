@@ -504,7 +504,10 @@ def _landau_terms():
 
 
 def kappa_landau(mv, tauv, value):
-    """Rounding bound of the generated exact formula: sum of |terms| / |Delta G| (it cancels like 1/m^2 at small m)."""
+    """Rounding bound of the generated exact formula: sum of |terms| / |Delta G|.
+
+    About 10.3/m at small m (nine O(1) terms sum to O(m)).
+    """
     with mpmath.workdps(20):
         mm = _mpf(mv)
         s_abs = _landau_terms()(mm, _mpf(tauv), mpmath.ellipk(mm), mpmath.elliprd(0, 1 - mm, 1))

@@ -41,7 +41,8 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     # numeric.jacobi_quarter_kernel (argument t K, float64 ascent) against mpmath: relative
     # rtol + atol * K (the error grows like K near m = 1, where cn, dn ~ sech): measured
     # 3.1 eps at small m, 2.3 eps (1 + K) for m1 >= 1e-16, 5.5 eps (1 + K) down to m1 = 1e-300.
-    ("jacobi quarter", "mpmath40", "float64"): (4 * EPS, 12 * EPS, "relative, atol per unit K; measured 5.5 eps (1 + K)"),
+    ("jacobi quarter", "mpmath40", "float64"): (4 * EPS, 12 * EPS,
+                                               "relative, atol per unit K; measured 5.5 eps (1 + K)"),
     # K, E, F(phi), E(phi) against mpmath at 40 digits, m1 in [1e-300, 1], |phi| <= 1e3:
     # measured 0.5 eps (K), 1.4 eps (E, by numeric.ellipe_kernel), 1.8 eps (F), 3.7 eps (E(phi)).
     ("ellint", "mpmath40", "float64"): (8 * EPS, 0.0, "measured <= 3.7 eps"),
@@ -79,7 +80,7 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     ("k(Delta)", "periodic", "mp30"): (1e-28, 0.0, "Newton to 2^-(prec+10); measured 1.3e-31"),
     ("fold m(Delta)", "fold", "mp30"): (1e-28, 0.0, "times (1 + kappa); measured 1.4e-31 (1 + kappa)"),
     # The exact Landau energy in float64 (limits_f64.landau_energy_of_m) against quadrature of the
-    # envelope energy: bound rtol * kappa, kappa = sum|terms|/|Delta G| of the formula (~1/m^2 at small m).
+    # envelope energy: bound rtol * kappa, kappa = sum|terms|/|Delta G| of the formula (10.3/m at small m, tau = 5).
     ("Delta G", "landau", "generated"): (4 * EPS, 0.0, "times kappa; measured 0.67 eps kappa"),
     # --- the full hinged problem by Chebyshev collocation (verify.bvp.collocation) ---
     # P, Delta and max|h| against the exact periodic branch (asymptotics.wrinkle), L = 7 pi,
