@@ -61,12 +61,12 @@ from . import model
 from .jacobi import E, K, cn, dn, sn
 from .printing import JacobiMpmathPrinter, JacobiNumericPrinter, _complement
 from .rewrites import (
-    periodic_series_in_delta,
-    to_carlson,
-    to_complement,
     FOLD_START_DEGREE,
     FOLD_START_S,
     fold_start_chebyshev,
+    periodic_series_in_delta,
+    to_carlson,
+    to_complement,
     to_quarter_periods,
     two_minus_P_in_Y,
 )

@@ -402,10 +402,10 @@ def two_minus_P_in_Y(P_expr, mm):
     denominator ``1 + Y = x^2``, so the absolute error of ``Y`` (a few eps:
     ``4 K^2 - pi^2`` with K rounded cancels at small m) costs only a few
     eps *relative* in ``2 - P``, with one ``ellipkm1`` and no AGM.  This is
-    the form the float64 code is generated from (measured 3.7 eps times the
-    condition number of the difference, against 2.9 for the positive-term
-    :func:`two_minus_P_periodic` with its AGM sum, which is several times
-    slower).  ``Y`` is returned as a symbol with its value, to be assigned
+    the form the float64 code is generated from (measured 3.96 eps times the
+    condition number of the difference on 6000 points, against 4.07 for the
+    positive-term :func:`two_minus_P_periodic` with its AGM sum, which is
+    five times slower).  ``Y`` is returned as a symbol with its value, to be assigned
     first (a let of :mod:`asymptotics.codegen`).
     """
     Y = sp.Symbol("Y")
@@ -595,8 +595,7 @@ def fold_y_start(tau, t, coeffs, S=FOLD_START_S):
     t = np.asarray(t, dtype=float) + 0 * tau
     shape = t.shape
     t, tau = t.ravel(), np.broadcast_to(tau, shape).ravel()
-    y = np.where(tau > 40.0, 2.0 * (tau - math.log(4.0)), 0.0)
-    act = np.flatnonzero((tau > math.pi**2 / 4) & (tau <= 40.0))
+    y, act = _fold_split(tau)
     y[act] = _fold_y_start_core(tau[act], t[act], coeffs, S)
     return y.reshape(shape)
 
