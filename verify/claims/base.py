@@ -185,35 +185,31 @@ def _perturb_expr(expr, index, rel):
     expr = sp.sympify(expr)
     count = [0]
 
+    def walk_args(e, coefficients):
+        """Rebuild ``e`` with its first changed argument (its own nonzero numbers count when ``coefficients``)."""
+        new_args, changed = [], False
+        for a in e.args:
+            if not changed and coefficients and isinstance(a, sp.Number) and a != 0:
+                count[0] += 1
+                if count[0] - 1 == index:
+                    new_args.append(a * (1 + rel))
+                    changed = True
+                    continue
+            if not changed:
+                na, changed = walk(a)
+                new_args.append(na)
+            else:
+                new_args.append(a)
+        return (e.func(*new_args), True) if changed else (e, False)
+
     def walk(e):
         if isinstance(e, (sp.Add, sp.Mul)):
-            new_args, changed = [], False
-            for a in e.args:
-                if not changed and isinstance(a, sp.Number) and a != 0:
-                    if count[0] == index:
-                        new_args.append(a * (1 + rel))
-                        changed = True
-                        count[0] += 1
-                        continue
-                    count[0] += 1
-                if not changed:
-                    na, changed = walk(a)
-                    new_args.append(na)
-                else:
-                    new_args.append(a)
-            return (e.func(*new_args), True) if changed else (e, False)
+            return walk_args(e, coefficients=True)
         if isinstance(e, sp.Pow):  # the base may hold coefficients; the exponent is left alone
             nb, changed = walk(e.base)
             return (sp.Pow(nb, e.exp), True) if changed else (e, False)
         if e.args and not isinstance(e, (sp.Number, sp.Symbol)) and not isinstance(e, sp.Derivative):
-            new_args, changed = [], False
-            for a in e.args:
-                if not changed:
-                    na, changed = walk(a)
-                    new_args.append(na)
-                else:
-                    new_args.append(a)
-            return (e.func(*new_args), True) if changed else (e, False)
+            return walk_args(e, coefficients=False)
         return e, False
 
     out, changed = walk(expr)
