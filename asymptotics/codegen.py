@@ -61,9 +61,11 @@ from . import model
 from .jacobi import E, K, cn, dn, sn
 from .printing import JacobiMpmathPrinter, JacobiNumericPrinter, _complement
 from .rewrites import (
-    FOLD_START_DEGREE,
-    FOLD_START_S,
-    fold_start_chebyshev,
+    FOLD_INVERSE_DEGREE,
+    FOLD_INVERSE_PIECES,
+    FOLD_INVERSE_S,
+    FOLD_LARGE_TAU,
+    fold_inverse_table,
     periodic_series_in_delta,
     to_carlson,
     to_complement,
@@ -278,6 +280,18 @@ def _with_origins(origins, back, specs):
     return specs
 
 
+def _fold_table_lines():
+    """The literal ``table = (...)`` of :func:`asymptotics.rewrites.fold_inverse_table`, four numbers a line."""
+    lines = [f"# y/s on {FOLD_INVERSE_PIECES} pieces of s = sqrt(t) in [0, {FOLD_INVERSE_S}], monomials of degree "
+             f"{FOLD_INVERSE_DEGREE} in u = 2 s pieces/S - (2 p + 1)",
+             "# (asymptotics.rewrites.fold_inverse_table: interpolated at 30 digits, rounded)",
+             "table = ("]
+    for coeffs in fold_inverse_table():
+        rows = [", ".join(repr(a) for a in coeffs[i:i + 4]) for i in range(0, len(coeffs), 4)]
+        lines += ["    (" + rows[0] + ","] + ["     " + r + "," for r in rows[1:-1]] + ["     " + rows[-1] + "),"]
+    return lines + [")"]
+
+
 def _fold_specs():
     from . import fold
 
@@ -310,16 +324,16 @@ def _fold_specs():
              ["s", "m", "L"], "m", comp(h)),
         Spec("fold_m_m1_of_delta", "Delta, L",
              "The PARAMETER m and its complement m1 at displacement Delta in [Delta_F, L), Delta_F = 4 pi^2/L: "
-             "Newton in y = -log(m1) (asymptotics.rewrites.fold_m_m1_of_tau, or newton_fold_y_mp) from a "
-             "Chebyshev fit of y/sqrt(t), t = L (Delta - Delta_F)/pi^2, for t <= 8 (float64; mpmath: the "
-             "weak-localization series m = sqrt(8 t) + ... for t < 0.05) or from the large-tau expansion of "
-             "m1 ~ 16 exp(-Delta L/8). Returns (m, m1).",
+             "float64: y = -log(m1) from a piecewise polynomial in sqrt(t), t = L (Delta - Delta_F)/pi^2, "
+             f"for Delta L/16 < {FOLD_LARGE_TAU:g}, and from the large-tau expansion of K and E beyond "
+             "(asymptotics.rewrites.fold_m_m1_of_tau; no iteration); mpmath: Newton in y (newton_fold_y_mp) from "
+             "the weak-localization series m = sqrt(8 t) + ... for t < 0.05 or from m1 ~ 16 exp(-Delta L/8). "
+             "Returns (m, m1).",
              ["L", "Delta_fold"], "",
              body={"f64": ["tau = Delta / ({scale})",
                            "t = L * (Delta - ({DF})) / numpy.pi**2",
-                           "# start: Chebyshev fit of y/sqrt(t) (asymptotics.rewrites.fold_start_chebyshev), degree "
-                           f"{FOLD_START_DEGREE} on sqrt(t) <= {FOLD_START_S}",
-                           f"return fold_m_m1_of_tau(tau, t, {fold_start_chebyshev()!r}, {FOLD_START_S!r})"],
+                           *_fold_table_lines(),
+                           f"return fold_m_m1_of_tau(tau, t, table, {FOLD_INVERSE_S!r})"],
                    "mp": ["tau = Delta / ({scale})",
                           "tn = max(L * (Delta - ({DF})) / mpmath.pi**2, 0)  # < 0 by rounding at Delta_F",
                           "if tn < 0.05:",
@@ -697,7 +711,7 @@ def render() -> dict:
         lines += [f"import {mod}" for mod in imports]
         lines += ["", _VALIDATE_IMPORT]
         if backend == "f64":
-            lines += ["from asymptotics.rewrites import fold_m_m1_of_tau, newton_fold_y, newton_periodic_m  # noqa: F401"]
+            lines += ["from asymptotics.rewrites import fold_m_m1_of_tau, newton_periodic_m  # noqa: F401"]
         else:
             lines += ["from asymptotics.rewrites import newton_fold_y_mp, newton_periodic_m_mp  # noqa: F401"]
         lines += ["", f"__all__ = {[spc.name for spc in specs]!r}"]

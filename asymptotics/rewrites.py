@@ -37,7 +37,11 @@ The rewrites (each has an exact inverse, tested by rewriting back):
 * the inversions Delta -> k (periodic) and Delta -> m (fold): Newton's method
   with the analytic derivative, started from the series
   (:func:`newton_periodic_m`, :func:`newton_fold_y` in float64;
-  :func:`newton_periodic_m_mp`, :func:`newton_fold_y_mp` with mpmath);
+  :func:`newton_periodic_m_mp`, :func:`newton_fold_y_mp` with mpmath); the
+  generated float64 fold inversion needs no iteration: y = -log(m1) is a
+  piecewise polynomial in sqrt(Delta - Delta_F) interpolated in mpmath
+  (:func:`fold_inverse_table`, :func:`fold_y_of_tau`), then the large-m
+  expansion of K and E;
 * the truncated series of the inversions: series reversion by Lagrange
   inversion on exact fractions (:func:`revert_power_series`,
   :func:`periodic_series_in_delta`), to any order in milliseconds.
@@ -81,9 +85,9 @@ __all__ = [
     "fold_dtau_dm",
     "newton_periodic_m",
     "newton_fold_y",
-    "fold_y_start",
+    "fold_y_of_tau",
     "fold_m_m1_of_tau",
-    "fold_start_chebyshev",
+    "fold_inverse_table",
     "newton_periodic_m_mp",
     "newton_fold_y_mp",
     "power_series_coefficients",
@@ -525,78 +529,143 @@ def _fold_tau_dtau(m, m1):
 #: 1 leaves a factor 2.  The error after a Newton step in y is (tau''/(2 tau')) step^2 <= FOLD_NEWTON_C_REL step^2 / y.
 FOLD_NEWTON_C_REL = 1.0
 
-#: The Chebyshev start of the fold inversion covers s = sqrt(t) in [0, FOLD_START_S] (t <= 8, tau <= 7.4);
-#: beyond it the large-tau expansion (two fixed-point passes) is better than 1e-10.
-FOLD_START_S = 2.83
-FOLD_START_DEGREE = 14
-#: From tau = 12 on, the large-tau start of fold_y_start is y to rounding: the terms it neglects are
-#: O(m1^2 Lambda^2) with m1 = 16 exp(-2 tau) < 6e-10, i.e. below 1e-17 relative in y; measured against
-#: mpmath (K, E from the exact complement) on 300 points of tau in [11, 14] and 400 in [9, 40]: start and
-#: Newton result agree, both within 0.58 eps of the root for tau >= 11 (tests/test_codegen.py checks it).
-#: fold_m_m1_of_tau takes no Newton step there.
-FOLD_START_EXACT_TAU = 12.0
+#: From tau = 12 on, the large-tau expansion of :func:`fold_y_of_tau` is y to rounding: the terms it neglects
+#: are O(m1^2 Lambda^2) with m1 = 16 exp(-2 tau) < 6e-10, i.e. below 1e-17 relative in y; measured against
+#: mpmath (K, E from the exact complement) on 300 points of tau in [11, 14] and 400 in [9, 40]: within
+#: 0.58 eps of the root for tau >= 11 (tests/test_codegen.py checks it).  Below tau = 12, the piecewise
+#: polynomial of :func:`fold_inverse_table`.
+FOLD_LARGE_TAU = 12.0
+#: The piecewise polynomial of the fold inversion covers s = sqrt(t) in [0, FOLD_INVERSE_S], t = 16 tau/pi^2 - 4
+#: (s = 3.9306 at tau = FOLD_LARGE_TAU), in FOLD_INVERSE_PIECES equal pieces of FOLD_INVERSE_DEGREE.
+FOLD_INVERSE_S = 3.94
+FOLD_INVERSE_PIECES = 4
+FOLD_INVERSE_DEGREE = 18
 
 
 @lru_cache(maxsize=None)
-def fold_start_chebyshev(degree: int = FOLD_START_DEGREE, S: float = FOLD_START_S) -> tuple:
-    """Chebyshev coefficients of y(s)/s on [0, S], s = sqrt(t), t = 16 tau/pi^2 - 4: the start of the fold inversion.
+def fold_inverse_table(pieces: int = FOLD_INVERSE_PIECES, degree: int = FOLD_INVERSE_DEGREE,
+                       S: float = FOLD_INVERSE_S) -> tuple:
+    """The fold inversion y(s)/s, y = -log(m1), E K = tau, as ``pieces`` polynomials on [0, S], s = sqrt(t).
 
-    ``y = -log(m1)`` solves ``E K = tau`` (:func:`newton_fold_y_mp` at 30
-    digits) at the ``degree + 1`` Chebyshev points of the first kind, and the
-    coefficients come from the discrete orthogonality of T_j there, in
-    mpmath (deterministic, no floating-point least squares), rounded to
-    float64.  ``y/s`` is analytic at ``s = 0`` (``m = 2 sqrt(2) s - 4 s^2 +
-    ...``, the weak-localization series).  Measured start error: 2.0e-9
-    relative at degree 14 on [0, 2.83] (3.1e-7 at degree 10, 5.1e-11 at 18).
+    Piece ``p`` covers ``s`` in ``[p S/pieces, (p + 1) S/pieces]``; its
+    entry is the tuple of monomial coefficients ``(a_0, ..., a_degree)`` in
+    ``u = 2 s pieces/S - (2 p + 1)`` in [-1, 1].  Each is the interpolant
+    at the ``degree + 1`` Chebyshev points of the first kind, computed in
+    mpmath at 30 digits (y by :func:`newton_fold_y_mp`, Chebyshev
+    coefficients by the discrete orthogonality of T_j there, then converted
+    exactly to the monomial basis) and rounded to float64: deterministic, no
+    floating-point fit.  ``y/s`` is analytic at ``s = 0`` (``m = 2 sqrt(2)
+    s - 4 s^2 + ...``, the weak-localization series).
+
+    Measured at the defaults (4 pieces of degree 18): interpolation error
+    0.004 eps relative (mpmath, unrounded coefficients, 15 points per
+    piece); with the float64 coefficients, Horner's rule and the factor s
+    in float64: 1.49 eps of y at most over 2000 points (against mpmath
+    findroot; tests/test_codegen.py checks 20 of them, piece ends included).
+    ``sum |a_j| <= 1.13 |a_0|``: the monomial form does not amplify
+    rounding.  Degree 15 gives 0.85 eps, 16 0.22 eps (4 pieces); one piece
+    needs degree 44.
     """
     n = degree + 1
+    table = []
     with mpmath.workdps(30):
+        S = mpmath.mpf(S)
         xs = [mpmath.cos(mpmath.pi * (k + mpmath.mpf(1) / 2) / n) for k in range(n)]
-        fs = []
-        for x in xs:
-            sv = (x + 1) * mpmath.mpf(S) / 2
-            tau = mpmath.pi**2 * (sv**2 + 4) / 16
-            _, m1 = newton_fold_y_mp(tau, max(2 * (tau - mpmath.log(4)), mpmath.mpf("0.1")))
-            fs.append(-mpmath.log(m1) / sv)
-        coeffs = []
-        for j in range(n):
-            c = sum(f * mpmath.chebyt(j, x) for f, x in zip(fs, xs)) * 2 / n
-            coeffs.append(float(c / 2 if j == 0 else c))
-    return tuple(coeffs)
+        # T_j(x) as monomial coefficients, by T_{j+1} = 2 x T_j - T_{j-1} (exact integers)
+        cheb = [[1], [0, 1]]
+        while len(cheb) < n:
+            a, b = cheb[-1], cheb[-2]
+            cheb.append([(2 * a[i - 1] if i else 0) - (b[i] if i < len(b) else 0) for i in range(len(a) + 1)])
+        for p in range(pieces):
+            lo, hi = S * p / pieces, S * (p + 1) / pieces
+            fs = []
+            for x in xs:
+                sv = (x + 1) * (hi - lo) / 2 + lo
+                tau = mpmath.pi**2 * (sv**2 + 4) / 16
+                _, m1 = newton_fold_y_mp(tau, max(2 * (tau - mpmath.log(4)), mpmath.mpf("0.1")))
+                fs.append(-mpmath.log(m1) / sv)
+            mono = [mpmath.mpf(0)] * n
+            for j in range(n):
+                c = sum(f * mpmath.chebyt(j, x) for f, x in zip(fs, xs)) * 2 / n
+                c = c / 2 if j == 0 else c
+                for i, v in enumerate(cheb[j]):
+                    mono[i] += c * v
+            table.append(tuple(float(a) for a in mono))
+    return tuple(table)
 
 
-def _fold_y_start_core(tau, t, coeffs, S):
-    """:func:`fold_y_start` on flat arrays with pi^2/4 < tau <= 40 (no shortcut cases)."""
-    sv = np.sqrt(np.maximum(t, 0.0))  # t < 0 by rounding at Delta_F
+def _fold_table_eval(sv, table, S):
+    """y = s p(u) from the piecewise polynomial ``table`` on s in [0, S] (Horner in place, one pass per piece)."""
+    npieces = len(table)
+    idx = (sv * (npieces / S)).astype(np.intp)
+    np.minimum(idx, npieces - 1, out=idx)
+    lo, hi = (int(idx.min()), int(idx.max())) if idx.size else (0, -1)
     y = np.empty_like(sv)
-    mid = sv <= S
-    sm = sv[mid]
-    y[mid] = np.polynomial.chebyshev.chebval(2.0 * sm / S - 1.0, coeffs) * sm
-    far = ~mid
-    tf = tau[far]
-    lam = tf
-    for _ in range(2):
-        lam = tf - 16.0 * np.exp(-2.0 * lam) * ((lam - 1.0) / 4.0 + lam * (lam - 0.5) / 2.0)
-    y[far] = 2.0 * (lam - math.log(4.0))
+    for p in range(lo, hi + 1):
+        coeffs = table[p]
+        sel = slice(None) if lo == hi else np.flatnonzero(idx == p)
+        u = sv[sel] * (2 * npieces / S)
+        u -= 2 * p + 1
+        acc = u * coeffs[-1]  # Horner, in place
+        acc += coeffs[-2]
+        for a in coeffs[-3::-1]:
+            acc *= u
+            acc += a
+        y[sel] = acc
+    y *= sv
     return y
 
 
-def fold_y_start(tau, t, coeffs, S=FOLD_START_S):
-    """Start y0 of :func:`newton_fold_y`: the Chebyshev fit for sqrt(t) <= S, else the large-tau expansion.
+def _fold_large_tau(tau):
+    """y from two fixed-point passes of tau = Lambda + m1 g(Lambda) (see :func:`fold_y_of_tau`)."""
+    lam = tau
+    for _ in range(2):
+        lam = tau - 16.0 * np.exp(-2.0 * lam) * ((lam - 1.0) / 4.0 + lam * (lam - 0.5) / 2.0)
+    return 2.0 * (lam - math.log(4.0))
 
-    Large tau: ``tau = Lambda + m1 g(Lambda)``, ``Lambda = log(4/k')``,
-    ``g = (Lambda - 1)/4 + Lambda (Lambda - 1/2)/2`` (from K and E to first
-    order in m1, DLMF 19.12.1), ``m1 = 16 exp(-2 Lambda)``, solved by two
-    fixed-point passes from ``Lambda = tau``; ``y = 2 (Lambda - log 4)``
-    (relative error 9e-11 at t = 8, 6e-15 at t = 12).  Above tau = 40,
-    ``y = 2 (tau - log 4)`` (exact in float64); at or below pi^2/4, 0.
+
+def _fold_y_core(tau, t, table, S):
+    """:func:`fold_y_of_tau` on flat arrays with pi^2/4 < tau <= 40 (no shortcut cases)."""
+    near = tau < FOLD_LARGE_TAU
+    if near.all():  # no gather and scatter when every element is on one side
+        return _fold_table_eval(np.sqrt(np.maximum(t, 0.0)), table, S)  # t < 0 by rounding at Delta_F
+    if not near.any():
+        return _fold_large_tau(tau)
+    y = np.empty_like(tau)
+    inn, out = np.flatnonzero(near), np.flatnonzero(~near)
+    y[inn] = _fold_table_eval(np.sqrt(np.maximum(t[inn], 0.0)), table, S)
+    y[out] = _fold_large_tau(tau[out])
+    return y
+
+
+def fold_y_of_tau(tau, t, table, S=FOLD_INVERSE_S):
+    """y = -log(m1) with E(m) K(m) = tau, to rounding, without iteration.
+
+    Below ``tau = FOLD_LARGE_TAU``: the piecewise polynomial
+    ``table`` (:func:`fold_inverse_table`) in ``s = sqrt(t)``, times s.
+    From there on: ``tau = Lambda + m1 g(Lambda)``, ``Lambda = log(4/k')``,
+    ``g = (Lambda - 1)/4 + Lambda (Lambda - 1/2)/2`` (K and E to first order
+    in m1, DLMF 19.12.1), ``m1 = 16 exp(-2 Lambda)``, solved by two
+    fixed-point passes from ``Lambda = tau``; ``y = 2 (Lambda - log 4)``.
+    Above tau = 40, ``y = 2 (tau - log 4)`` (exact in float64); at or below
+    pi^2/4, 0.  Also a start for :func:`newton_fold_y`.
+
+    Parameters
+    ----------
+    tau : ndarray
+        Delta L/16.  Already validated (a kernel).
+    t : ndarray
+        ``16 tau/pi^2 - 4 = L (Delta - Delta_F)/pi^2``, computed from Delta
+        (relative accuracy kept near Delta_F).
+    table : tuple
+        :func:`fold_inverse_table` (the generated code passes it as a literal).
     """
-    tau = np.asarray(tau, dtype=float)
-    t = np.asarray(t, dtype=float) + 0 * tau
-    shape = t.shape
-    t, tau = t.ravel(), np.broadcast_to(tau, shape).ravel()
+    tau, t = np.asarray(tau, dtype=float), np.asarray(t, dtype=float)
+    if tau.shape != t.shape:
+        tau, t = np.broadcast_arrays(tau, t)
+    shape, tau, t = tau.shape, tau.ravel(), t.ravel()
     y, act = _fold_split(tau)
-    y[act] = _fold_y_start_core(tau[act], t[act], coeffs, S)
+    y[act] = _fold_y_core(tau[act], t[act], table, S)
     return y.reshape(shape)
 
 
@@ -606,7 +675,7 @@ def _fold_newton_core(ta, ya):
     act = np.arange(ya.size)
     lo, hi = np.zeros_like(ta), 2.0 * ta + 2.0
     ya = np.clip(ya, lo, hi)
-    # Round 1, unguarded (the start of fold_y_start is within 5e-9): keep a Newton step that stays inside the
+    # Round 1, unguarded (for a close start): keep a Newton step that stays inside the
     # bracket, moves y by less than y itself and is predicted final, or whose residual is at rounding level;
     # every other element goes through the safeguarded rounds below from its start.
     with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
@@ -649,13 +718,18 @@ def _fold_newton_core(ta, ya):
 
 
 def _fold_split(tau):
-    """``(y, act)``: y set where tau > 40 (2 (tau - log 4)) or tau <= pi^2/4 (0), ``act`` the other indices."""
-    y = np.where(tau > 40.0, 2.0 * (tau - math.log(4.0)), 0.0)
+    """``(y, act)``: y set where tau > 40 (2 (tau - log 4)) or tau <= pi^2/4 (0), ``act`` the other indices.
+
+    ``act`` is ``slice(None)`` when every element is in (pi^2/4, 40] (no gather and scatter then).
+    """
     # Above tau = 40, E = 1 and K = log(4/k') to within m1 log(m1) ~ 1e-33 (DLMF 19.12.1), so
     # y = 2 (tau - log 4) exactly in float64; this also covers m1 below the underflow threshold
     # (tau > 372), where K(1 - m1) cannot be evaluated.  E K >= pi^2/4 = E K at y = 0: at (a rounded)
     # Delta_F the root is y = 0 exactly.
-    return y, np.flatnonzero((tau > math.pi**2 / 4) & (tau <= 40.0))
+    inside = (tau > math.pi**2 / 4) & (tau <= 40.0)
+    if inside.all():
+        return np.empty_like(tau), slice(None)
+    return np.where(tau > 40.0, 2.0 * (tau - math.log(4.0)), 0.0), np.flatnonzero(inside)
 
 
 def newton_fold_y(tau, y0):
@@ -674,7 +748,7 @@ def newton_fold_y(tau, y0):
     tau : ndarray
         Delta L/16 >= pi^2/4 (at pi^2/4 and below, m = 0).  Already validated (a kernel).
     y0 : ndarray
-        Start (:func:`fold_y_start`).
+        Start (e.g. :func:`fold_y_of_tau`, then one step only polishes).
 
     Returns
     -------
@@ -691,31 +765,19 @@ def newton_fold_y(tau, y0):
     return -np.expm1(-y), np.exp(-y)
 
 
-def fold_m_m1_of_tau(tau, t, coeffs, S=FOLD_START_S):
-    """``(m, m1)`` with E K = tau: :func:`fold_y_start` and :func:`newton_fold_y` fused.
+def fold_m_m1_of_tau(tau, t, table, S=FOLD_INVERSE_S):
+    """``(m, m1)`` with E K = tau, from :func:`fold_y_of_tau` (no Newton step).
 
     The kernel of the generated ``fold_m_m1_of_delta`` (``tau = Delta L/16``,
-    ``t = L (Delta - Delta_F)/pi^2``, ``coeffs`` from
-    :func:`fold_start_chebyshev`): the shortcut cases are split off once and
-    the start and the Newton rounds run on the same compressed arrays; no
-    Newton step for ``tau >= FOLD_START_EXACT_TAU``, where the start is
-    already the root to rounding.
+    ``t = L (Delta - Delta_F)/pi^2``, ``table`` from
+    :func:`fold_inverse_table`).  ``m1 = exp(-y)`` and ``m = -expm1(-y)``.
     """
-    tau = np.asarray(tau, dtype=float)
-    t = np.asarray(t, dtype=float) + 0 * tau
-    shape = t.shape
-    t, tau = t.ravel(), np.broadcast_to(tau, shape).ravel()
-    y, act = _fold_split(tau)
-    ta = tau[act]
-    ys = _fold_y_start_core(ta, t[act], coeffs, S)
-    newton = ta < FOLD_START_EXACT_TAU  # above it the start is y itself to rounding
-    ys[newton] = _fold_newton_core(ta[newton], ys[newton])
-    y[act] = ys
-    m1 = np.exp(-y)
-    m = 1.0 - m1  # exact where m1 <= 1/2 (Sterbenz); below, m from expm1 (relative accuracy as m -> 0)
-    small = y < 0.7
-    m[small] = -np.expm1(-y[small])
-    return m.reshape(shape)[()], m1.reshape(shape)[()]
+    y = fold_y_of_tau(tau, t, table, S)
+    neg = np.negative(y, out=y)
+    m1 = np.exp(neg)
+    m = np.expm1(neg, out=neg)
+    np.negative(m, out=m)  # m = -expm1(-y): relative accuracy at every m (m = 0 exactly at y = 0)
+    return m[()], m1[()]
 
 
 # --------------------------------------------------------------------------- mpmath Newton kernels

@@ -20,6 +20,7 @@ import pytest
 import sympy as sp
 
 from asymptotics import codegen, periodic, rewrites
+from tests.tolerances import tol
 from asymptotics.jacobi import E, K, cn, dn
 
 GEN = Path(codegen.__file__).resolve().parent / "_generated"
@@ -168,7 +169,7 @@ def test_periodic_newton_constant_bounds_the_quadratic_term():
     assert 2 * worst <= rewrites.PERIODIC_NEWTON_C, worst  # the documented factor 2 of margin
 
 
-def test_fold_newton_constant_and_start():
+def test_fold_newton_constant():
     # newton_fold_y's predicted-error stop uses y |tau''/(2 tau')| <= FOLD_NEWTON_C_REL (with a factor 2),
     # tau(y) = E K at m1 = exp(-y), differentiated by mpmath at 60 digits on y in [1e-4, 40].
     with mpmath.workdps(60):
@@ -178,24 +179,69 @@ def test_fold_newton_constant_and_start():
         ys = [mpmath.mpf(10) ** (mpmath.mpf(j) / 40 * 5.6 - 4) for j in range(41)]
         worst = max(y * abs(mpmath.diff(tau, y, 2)) / (2 * mpmath.diff(tau, y, 1)) for y in ys)
     assert 2 * worst <= rewrites.FOLD_NEWTON_C_REL, worst
-    # The start is within 5e-9 relative (one Newton step then ends below eps/8 with that constant:
-    # (5e-9)^2 <= eps/8): against mpmath findroot of E K = tau, independent of the Chebyshev fit's own solver.
-    co = rewrites.fold_start_chebyshev()
-    # Above FOLD_START_EXACT_TAU the start is used without a Newton step: within 1 eps of the root there.
+
+
+def _fold_y_findroot(tv):
+    """y = -log(m1) with E K = tv exactly, by mpmath findroot at 40 digits (not the table's own solver)."""
     from asymptotics.jacobi import mpmath_ellipe, mpmath_ellipk
 
-    for tv in (rewrites.FOLD_START_EXACT_TAU, 12.7, 15.0, 21.3, 33.3, 39.99):
-        with mpmath.workdps(40):
-            yref = mpmath.findroot(lambda y: mpmath_ellipe(m1=mpmath.exp(-y)) * mpmath_ellipk(m1=mpmath.exp(-y)) - tv,
-                                   2 * (mpmath.mpf(tv) - mpmath.log(4)))
-        y0 = float(rewrites.fold_y_start(tv, 16 * tv / math.pi**2 - 4, co))
-        assert abs(y0 - float(yref)) <= 2.2e-16 * float(yref), (tv, y0, yref)
-    for t in (1e-6, 1e-3, 0.05, 0.3, 1.0, 2.5, 5.0, 7.9, 8.1, 12.0, 30.0):
-        with mpmath.workdps(30):
-            tv = mpmath.pi**2 * (mpmath.mpf(t) + 4) / 16
-            yref = mpmath.findroot(lambda y: tau(y) - tv, (mpmath.mpf("1e-20"), 2 * tv + 2), solver="anderson")
-        y0 = float(rewrites.fold_y_start(float(tv), t, co))
-        assert abs(y0 - float(yref)) <= 5e-9 * float(yref), (t, y0, yref)
+    with mpmath.workdps(40):
+        def f(y):
+            return mpmath_ellipe(m1=mpmath.exp(-y)) * mpmath_ellipk(m1=mpmath.exp(-y)) - tv
+
+        # bracketed (E K - tau grows like y^2 at small y, where a secant start stalls), then polished
+        y = mpmath.findroot(f, (mpmath.mpf(10) ** -40, 2 * tv + 2), solver="illinois", verify=False)
+        y = mpmath.findroot(f, y, verify=False)
+        assert abs(f(y)) <= mpmath.mpf(10) ** -36 * tv * (1 + mpmath.exp(y)), (tv, y)
+        return y
+
+
+def test_fold_inverse_large_tau():
+    # Above FOLD_LARGE_TAU the large-tau expansion is y itself: within 1 eps of the root there.
+    table = rewrites.fold_inverse_table()
+    for tv in (rewrites.FOLD_LARGE_TAU, 12.7, 15.0, 21.3, 33.3, 39.99):
+        yref = _fold_y_findroot(mpmath.mpf(tv))
+        y = float(rewrites.fold_y_of_tau(tv, 16 * tv / math.pi**2 - 4, table))
+        assert abs(y - float(yref)) <= tol("fold y(tau)", "large tau", "float64")[0] * float(yref), (tv, y, yref)
+
+
+@pytest.mark.parametrize("tv", [2.5, 3.0, 5.0, 11.0, 20.0])
+def test_newton_fold_y_polishes_any_start(tv):
+    # rewrites.newton_fold_y (safeguarded Newton, no longer called by the generated code) from starts off
+    # by 1e-3 relative and from outside its bracket [0, 2 tau + 2] reaches the findroot root, to within the
+    # rounding of its residual E K - tau (~eps tau) times the condition number kappa_y = tau/(y dtau/dy).
+    from asymptotics.jacobi import mpmath_ellipe, mpmath_ellipk
+
+    yr = _fold_y_findroot(mpmath.mpf(tv))
+    with mpmath.workdps(30):
+        kappa = float(tv / (yr * mpmath.diff(lambda y: mpmath_ellipe(m1=mpmath.exp(-y)) * mpmath_ellipk(m1=mpmath.exp(-y)), yr)))
+    yref = float(yr)
+    for y0 in (yref * (1 + 1e-3), yref * (1 - 1e-3), 5 * tv + 5):
+        m, m1 = rewrites.newton_fold_y(tv, y0)
+        y = -math.log1p(-m) if m < 0.5 else -math.log(m1)
+        assert abs(y - yref) <= tol("fold m(Delta)", "fold", "generated")[0] * (1 + kappa) * yref, (tv, y0, y, kappa)
+    assert rewrites.newton_fold_y(math.pi**2 / 4, 1.0) == (0.0, 1.0)  # at Delta_F, m = 0
+
+
+# the piece boundaries of the table, t = (p S/4)^2, and its ends; tiny t (y ~ sqrt(8 t)); the last t below tau = 12
+_T_TABLE = [1e-14, 1e-9, 1e-6, 1e-3, 0.05, 0.3, 0.9701, 0.9703, 1.0, 2.5, 3.8808, 3.881, 5.0, 7.9, 8.1, 8.73,
+            8.7323, 12.0, 15.0, 15.45]
+
+
+@pytest.mark.parametrize("t", _T_TABLE)
+def test_fold_inverse_table(t):
+    # The piecewise polynomial of fold_y_of_tau (tau < 12) against findroot of E K = tau at the exact
+    # tau = pi^2 (t + 4)/16 of the float t; the table was interpolated from newton_fold_y_mp, a different solver.
+    S, npieces = rewrites.FOLD_INVERSE_S, rewrites.FOLD_INVERSE_PIECES
+    assert math.sqrt(16 * rewrites.FOLD_LARGE_TAU / math.pi**2 - 4) < S  # the table covers tau < 12
+    table = rewrites.fold_inverse_table()
+    assert len(table) == npieces and all(len(c) == rewrites.FOLD_INVERSE_DEGREE + 1 for c in table)
+    with mpmath.workdps(40):
+        tv = mpmath.pi**2 * (mpmath.mpf(t) + 4) / 16
+    assert tv < rewrites.FOLD_LARGE_TAU
+    yref = _fold_y_findroot(tv)
+    y = float(rewrites.fold_y_of_tau(float(tv), t, table))
+    assert abs(y - float(yref)) <= tol("fold y(tau)", "table", "float64")[0] * float(yref), (t, y, yref)
 
 
 def test_inversion_derivatives():

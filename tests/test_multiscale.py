@@ -272,11 +272,13 @@ def test_full_G_dn_envelope():
     P=st.floats(0.5, 3.0),
 )
 @example(logk=0.0, P=2.0)
+@example(logk=1e-11, P=1.0)  # found by hypothesis: nsimplify(k) was 1
 def test_neutral_curve_against_small_amplitude_quadrature(logk, P):
     """The engine's G_0 coefficient of H_1^2 is the quadratic energy per length of A cos(k s)."""
     nc = MS.neutral_curve()
     k = math.exp(logk)
-    c1 = float(nc["c1"].subs({MS.k_c: sp.nsimplify(k), MS.P_W: sp.nsimplify(P)}))
+    # the exact binary values: nsimplify rounded k = 1 + 1e-11 to 1, so the engine was evaluated at another k
+    c1 = float(nc["c1"].subs({MS.k_c: sp.Rational(k), MS.P_W: sp.Rational(P)}))
     with mpmath.workdps(30):
         A, kk, PP = mpmath.mpf("1e-8"), mpmath.mpf(k), mpmath.mpf(P)
         L = 2 * mpmath.pi / kk

@@ -73,7 +73,13 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     ("fold P", "fold", "generated"): (4 * EPS, 0.0, "times kappa; measured 2.2 eps kappa"),
     ("fold Delta", "fold", "generated"): (8 * EPS, 0.0, "Delta and xi; measured 1.7 eps (E by ellipe_kernel)"),
     ("profile", "fold", "generated"): (4 * EPS, 4 * EPS, "atol per unit A0 (1 + K); measured 0.68 eps"),
-    ("fold m(Delta)", "fold", "generated"): (8 * EPS, 0.0, "times (1 + kappa); measured 2.70 eps (1 + kappa)"),
+    ("fold m(Delta)", "fold", "generated"): (8 * EPS, 0.0, "times (1 + kappa); measured 1.65 eps (1 + kappa)"),
+    # The fold inversion's y = -log(m1) as a function of tau (asymptotics.rewrites.fold_y_of_tau) against
+    # mpmath findroot at 40 digits: the piecewise polynomial below tau = 12 (2000 points, t log-uniform in
+    # [1e-14, 1] and uniform in [0, 15.45]: measured 1.49 eps, rounding of sqrt, Horner and the factor s),
+    # the large-tau expansion from tau = 12 (700 points on [9, 40]: measured 0.58 eps from tau = 11).
+    ("fold y(tau)", "table", "float64"): (2 * EPS, 0.0, "relative in y; measured 1.49 eps"),
+    ("fold y(tau)", "large tau", "float64"): (EPS, 0.0, "relative in y; measured 0.58 eps"),
     # The generated mpmath modules at 30 digits against references certified at 50 and 70 digits:
     # forward quantities (times 1 + kappa where stated) and the two inversions.
     ("forward", "any", "mp30"): (1e-28, 0.0, "30-digit evaluation, 2 digits margin; measured 3.1e-31"),

@@ -592,8 +592,9 @@ def _ratio_to_scipy(n_big, repeats):
          lambda: fold_f64.fold_m_m1_of_delta(Dv, L), lambda: (sc.ellipkm1(m1), sc.ellipe(mm))),
         ("fold m(Delta) [inversion]", "exp + expm1 + ellipkm1 + ellipe (one Newton step in y = -log m1)",
          lambda: fold_f64.fold_m_m1_of_delta(Dv, L), lambda: (sc.ellipkm1(np.exp(-yv)), sc.ellipe(-np.expm1(-yv)))),
-        ("fold m(Delta) [inversion], t <= 8 (start + one Newton step everywhere)",
-         "exp + expm1 + ellipkm1 + ellipe (one Newton step in y = -log m1)",
+        ("fold m(Delta) [inversion], t <= 8", "ellipkm1 + ellipe (one forward evaluation)",
+         lambda: fold_f64.fold_m_m1_of_delta(Dn, L), lambda: (sc.ellipkm1(m1), sc.ellipe(mm))),
+        ("fold m(Delta) [inversion], t <= 8", "exp + expm1 + ellipkm1 + ellipe (one Newton step in y = -log m1)",
          lambda: fold_f64.fold_m_m1_of_delta(Dn, L), lambda: (sc.ellipkm1(np.exp(-yv)), sc.ellipe(-np.expm1(-yv)))),
     ]
     rows = []

@@ -14,7 +14,7 @@ from asymptotics._validate import (  # noqa: F401
     check_commensurate, check_delta_below_L, check_delta_fold, check_finite, check_interval,
     check_positive_int, checked, checked_parameter,
 )
-from asymptotics.rewrites import fold_m_m1_of_tau, newton_fold_y, newton_periodic_m  # noqa: F401
+from asymptotics.rewrites import fold_m_m1_of_tau, newton_periodic_m  # noqa: F401
 
 __all__ = ['infinite_sheet_P_of_delta', 'landau_energy_of_m', 'landau_coefficient_0', 'landau_coefficient_1', 'landau_coefficient_2', 'landau_coefficient_3', 'landau_coefficient_4', 'landau_coefficient_5', 'landau_coefficient_6', 'landau_energy_series_m2', 'landau_energy_series_m3', 'landau_energy_series_m4', 'landau_energy_series_m6']
 
