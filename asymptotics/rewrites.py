@@ -597,7 +597,7 @@ def fold_inverse_table(pieces: int = FOLD_INVERSE_PIECES, degree: int = FOLD_INV
 def _fold_table_eval(sv, table, S):
     """y = s p(u) from the piecewise polynomial ``table`` on s in [0, S] (Horner in place, one pass per piece)."""
     npieces = len(table)
-    idx = (sv * (npieces / S)).astype(np.intp)
+    idx = (sv * (npieces / S)).astype(np.int32)  # sv <= 3.94 here; int32 casts 9x faster than intp
     np.minimum(idx, npieces - 1, out=idx)
     lo, hi = (int(idx.min()), int(idx.max())) if idx.size else (0, -1)
     y = np.empty_like(sv)
@@ -665,6 +665,8 @@ def fold_y_of_tau(tau, t, table, S=FOLD_INVERSE_S):
         tau, t = np.broadcast_arrays(tau, t)
     shape, tau, t = tau.shape, tau.ravel(), t.ravel()
     y, act = _fold_split(tau)
+    if isinstance(act, slice):  # every element in (pi^2/4, 40]: no copy
+        return _fold_y_core(tau, t, table, S).reshape(shape)
     y[act] = _fold_y_core(tau[act], t[act], table, S)
     return y.reshape(shape)
 
