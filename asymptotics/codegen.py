@@ -327,7 +327,7 @@ def _fold_specs():
              "float64: y = -log(m1) from a piecewise polynomial in sqrt(t), t = L (Delta - Delta_F)/pi^2, "
              f"for Delta L/16 < {FOLD_LARGE_TAU:g}, and from the large-tau expansion of K and E beyond "
              "(asymptotics.rewrites.fold_m_m1_of_tau; no iteration); mpmath: Newton in y (newton_fold_y_mp) from "
-             "the weak-localization series m = sqrt(8 t) + ... for t < 0.05 or from m1 ~ 16 exp(-Delta L/8). "
+             "the float64 value (asymptotics.rewrites.fold_y_of_tau), one to three steps at 15 to 60 digits. "
              "Returns (m, m1).",
              ["L", "Delta_fold"], "",
              body={"f64": ["tau = Delta / ({scale})",
@@ -336,10 +336,15 @@ def _fold_specs():
                            f"return fold_m_m1_of_tau(tau, t, table, {FOLD_INVERSE_S!r})"],
                    "mp": ["tau = Delta / ({scale})",
                           "tn = max(L * (Delta - ({DF})) / mpmath.pi**2, 0)  # < 0 by rounding at Delta_F",
-                          "if tn < 0.05:",
+                          "# start: the float64 inversion (y to rounding), or where t is below float64's range the",
+                          "# weak-localization series; beyond tau = 40, y = 2 (tau - log 4) to 1e-33",
+                          "if tn < 1e-300:",
                           "    y0 = -mpmath.log1p(-min(max({start}, 0), mpmath.mpf(1) / 2))",
-                          "else:",
+                          "elif tau > 40:",
                           "    y0 = 2 * (tau - mpmath.log(4))",
+                          "else:",
+                          *("    " + line for line in _fold_table_lines()),
+                          "    y0 = mpmath.mpf(float(fold_y_of_tau(float(tau), float(tn), table)))",
                           "return newton_fold_y_mp(tau, y0)"]},
              sub=sub),
     ])
@@ -713,7 +718,7 @@ def render() -> dict:
         if backend == "f64":
             lines += ["from asymptotics.rewrites import fold_m_m1_of_tau, newton_periodic_m  # noqa: F401"]
         else:
-            lines += ["from asymptotics.rewrites import newton_fold_y_mp, newton_periodic_m_mp  # noqa: F401"]
+            lines += ["from asymptotics.rewrites import fold_y_of_tau, newton_fold_y_mp, newton_periodic_m_mp  # noqa: F401"]
         lines += ["", f"__all__ = {[spc.name for spc in specs]!r}"]
         text = "\n".join(lines) + "\n" + "\n\n" + "\n\n".join(body)
         out[fname] = text
