@@ -327,7 +327,7 @@ def _fold_specs():
              "float64: y = -log(m1) from a piecewise polynomial in sqrt(t), t = L (Delta - Delta_F)/pi^2, "
              f"for Delta L/16 < {FOLD_LARGE_TAU:g}, and from the large-tau expansion of K and E beyond "
              "(asymptotics.rewrites.fold_m_m1_of_tau; no iteration); mpmath: Newton in y (newton_fold_y_mp) from "
-             "the float64 value (asymptotics.rewrites.fold_y_of_tau), one to three steps at 15 to 60 digits. "
+             "the float64 value (this function of fold_f64), one to three steps at 15 to 60 digits. "
              "Returns (m, m1).",
              ["L", "Delta_fold"], "",
              body={"f64": ["tau = Delta / ({scale})",
@@ -343,8 +343,9 @@ def _fold_specs():
                           "elif tau > 40:",
                           "    y0 = 2 * (tau - mpmath.log(4))",
                           "else:",
-                          *("    " + line for line in _fold_table_lines()),
-                          "    y0 = mpmath.mpf(float(fold_y_of_tau(float(tau), float(tn), table)))",
+                          "    from asymptotics._generated.fold_f64 import _fold_m_m1_of_delta",
+                          "    m0, m10 = (float(v) for v in _fold_m_m1_of_delta(float(Delta), float(L)))",
+                          "    y0 = -mpmath.log1p(-m0) if m0 < 0.5 else -mpmath.log(m10)",
                           "return newton_fold_y_mp(tau, y0)"]},
              sub=sub),
     ])
@@ -718,7 +719,7 @@ def render() -> dict:
         if backend == "f64":
             lines += ["from asymptotics.rewrites import fold_m_m1_of_tau, newton_periodic_m  # noqa: F401"]
         else:
-            lines += ["from asymptotics.rewrites import fold_y_of_tau, newton_fold_y_mp, newton_periodic_m_mp  # noqa: F401"]
+            lines += ["from asymptotics.rewrites import newton_fold_y_mp, newton_periodic_m_mp  # noqa: F401"]
         lines += ["", f"__all__ = {[spc.name for spc in specs]!r}"]
         text = "\n".join(lines) + "\n" + "\n\n" + "\n\n".join(body)
         out[fname] = text

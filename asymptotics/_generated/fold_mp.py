@@ -14,7 +14,7 @@ from asymptotics._validate import (  # noqa: F401
     check_commensurate, check_delta_below_L, check_delta_fold, check_finite, check_interval,
     check_positive_int, checked, checked_parameter,
 )
-from asymptotics.rewrites import fold_y_of_tau, newton_fold_y_mp, newton_periodic_m_mp  # noqa: F401
+from asymptotics.rewrites import newton_fold_y_mp, newton_periodic_m_mp  # noqa: F401
 
 __all__ = ['fold_P_of_m', 'fold_delta_of_m', 'fold_xi_of_m', 'fold_profile_of_m', 'fold_m_m1_of_delta']
 
@@ -95,7 +95,7 @@ def fold_profile_of_m(s, m, L, m1=None):
 
 
 def fold_m_m1_of_delta(Delta, L):
-    """The PARAMETER m and its complement m1 at displacement Delta in [Delta_F, L), Delta_F = 4 pi^2/L: float64: y = -log(m1) from a piecewise polynomial in sqrt(t), t = L (Delta - Delta_F)/pi^2, for Delta L/16 < 12, and from the large-tau expansion of K and E beyond (asymptotics.rewrites.fold_m_m1_of_tau; no iteration); mpmath: Newton in y (newton_fold_y_mp) from the float64 value (asymptotics.rewrites.fold_y_of_tau), one to three steps at 15 to 60 digits. Returns (m, m1).
+    """The PARAMETER m and its complement m1 at displacement Delta in [Delta_F, L), Delta_F = 4 pi^2/L: float64: y = -log(m1) from a piecewise polynomial in sqrt(t), t = L (Delta - Delta_F)/pi^2, for Delta L/16 < 12, and from the large-tau expansion of K and E beyond (asymptotics.rewrites.fold_m_m1_of_tau; no iteration); mpmath: Newton in y (newton_fold_y_mp) from the float64 value (this function of fold_f64), one to three steps at 15 to 60 digits. Returns (m, m1).
 
     Generated from: ``{DF: 4*pi**2/L, scale: 16/L, start: sqrt(tn)*(sqrt(tn)*(sqrt(tn)*(-25*sqrt(tn)/8 + 89*sqrt(2)/32) - 4) + 2*sqrt(2))}``.
     """
@@ -112,29 +112,7 @@ def fold_m_m1_of_delta(Delta, L):
     elif tau > 40:
         y0 = 2 * (tau - mpmath.log(4))
     else:
-        # y/s on 4 pieces of s = sqrt(t) in [0, 3.94], monomials of degree 18 in u = 2 s pieces/S - (2 p + 1)
-        # (asymptotics.rewrites.fold_inverse_table: interpolated at 30 digits, rounded)
-        table = (
-            (2.868064587167495, 0.07992964096550126, 0.041253590555737775, 0.0012461581150050543,
-             0.00025572545837961714, -3.70009749838565e-05, -9.001503633735663e-06, -1.1097324462891172e-06,
-             -5.8761582011822025e-08, 3.765468829253247e-08, 9.134527983722828e-09, 1.318543208697704e-09,
-             1.958273848270834e-12, -5.098412307294229e-11, -1.3150979501425838e-11, -1.8070269340591192e-12,
-             4.745821072581431e-14, 9.292685165467473e-14, 2.0197169992976762e-14),
-            (3.205112557086711, 0.2629793513287459, 0.04919858630713565, 1.7275705624179556e-05,
-             -0.0007344056054239193, -0.00010748117165785095, 2.2739973793085014e-05, 8.11243479891575e-06,
-             -2.9698743516039515e-08, -4.747767305625111e-07, -7.51459105199543e-08, 1.7241461437891427e-08,
-             7.766178949116682e-09, 2.100685023868216e-10, -4.824531150674001e-10, -9.535679759473909e-11,
-             1.6176091042880892e-11, 7.231191068812447e-12, 1.3005413282319e-13),
-            (3.915039812981725, 0.43470642925585234, 0.03172365465881704, -0.004463776001130792,
-             0.00013556896687258498, 0.00013724511208984547, -2.8821461704384127e-05, -3.5663038076537324e-06,
-             2.3696691445441478e-06, -9.503398054203758e-08, -1.501986900431717e-07, 2.6217172511950738e-08,
-             7.3265846124324385e-09, -2.804419152110079e-09, -1.7746394959624153e-10, 2.2137252601487768e-10,
-             -1.3871385263397193e-11, -1.1641817811325901e-11, 1.871786984719935e-12),
-            (4.880364305180252, 0.5180052779294253, 0.012789665963658915, -0.0018166117444312771,
-             0.000251115367348052, -3.087736681395601e-05, 2.161597057375972e-06, 4.5062427599243186e-07,
-             -2.4488929004856467e-07, 5.77242815643212e-08, -5.6782410923884705e-09, -1.26068589616481e-09,
-             6.565016933817003e-10, -1.2040380500096776e-10, 4.187228431148583e-13, 5.7532370947116136e-12,
-             -1.492449595735787e-12, 6.039498836717562e-14, 4.174372904448021e-14),
-        )
-        y0 = mpmath.mpf(float(fold_y_of_tau(float(tau), float(tn), table)))
+        from asymptotics._generated.fold_f64 import _fold_m_m1_of_delta
+        m0, m10 = (float(v) for v in _fold_m_m1_of_delta(float(Delta), float(L)))
+        y0 = -mpmath.log1p(-m0) if m0 < 0.5 else -mpmath.log(m10)
     return newton_fold_y_mp(tau, y0)
