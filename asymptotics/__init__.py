@@ -24,8 +24,9 @@ before it, and nothing here imports :mod:`verify`.
    :mod:`asymptotics.appendix_b`.
 6. Rewrites for numerics (:mod:`asymptotics.rewrites`: Carlson R_D for
    1 - E/K, K - pi/2 for 2 - P, the complement m1 everywhere, Newton kernels
-   for the inversions, the fold inversion's piecewise polynomial), then code generation (:mod:`asymptotics.codegen`,
-   ``python -m asymptotics.codegen``) into the stamped modules of
+   for the inversions, the fold inversion's piecewise polynomial), then code
+   generation (:mod:`asymptotics.codegen`, ``python -m asymptotics.codegen``)
+   into the stamped modules of
    :mod:`asymptotics._generated`, which import only the float64 layer,
    SciPy, NumPy and mpmath.
 

@@ -20,8 +20,8 @@ import pytest
 import sympy as sp
 
 from asymptotics import codegen, periodic, rewrites
-from tests.tolerances import tol
 from asymptotics.jacobi import E, K, cn, dn
+from tests.tolerances import tol
 
 GEN = Path(codegen.__file__).resolve().parent / "_generated"
 REGEN = "python -m asymptotics.codegen"
