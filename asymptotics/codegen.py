@@ -327,7 +327,8 @@ def _fold_specs():
              "float64: y = -log(m1) from a piecewise polynomial in sqrt(t), t = L (Delta - Delta_F)/pi^2, "
              f"for Delta L/16 < {FOLD_LARGE_TAU:g}, and from the large-tau expansion of K and E beyond "
              "(asymptotics.rewrites.fold_m_m1_of_tau; no iteration); mpmath: Newton in y (newton_fold_y_mp) from "
-             "the float64 value (this function of fold_f64), one to three steps at 15 to 60 digits. "
+             "the float64 value (this function of fold_f64), or from the weak-localization series "
+             "m = sqrt(8 t) + ... for t < 1e-5: 1.5 to 2.6 steps on average at 15 to 60 digits. "
              "Returns (m, m1).",
              ["L", "Delta_fold"], "",
              body={"f64": ["tau = Delta / ({scale})",
@@ -336,9 +337,10 @@ def _fold_specs():
                            f"return fold_m_m1_of_tau(tau, t, table, {FOLD_INVERSE_S!r})"],
                    "mp": ["tau = Delta / ({scale})",
                           "tn = max(L * (Delta - ({DF})) / mpmath.pi**2, 0)  # < 0 by rounding at Delta_F",
-                          "# start: the float64 inversion (y to rounding), or where t is below float64's range the",
-                          "# weak-localization series; beyond tau = 40, y = 2 (tau - log 4) to 1e-33",
-                          "if tn < 1e-300:",
+                          "# start: the weak-localization series for t < 1e-5 (error ~ t^(5/2); the float64 t has a",
+                          "# relative error ~ eps/t there), beyond tau = 40 y = 2 (tau - log 4) (to 1e-33), else the",
+                          "# float64 inversion (y to rounding)",
+                          "if tn < 1e-5:",
                           "    y0 = -mpmath.log1p(-min(max({start}, 0), mpmath.mpf(1) / 2))",
                           "elif tau > 40:",
                           "    y0 = 2 * (tau - mpmath.log(4))",

@@ -84,7 +84,7 @@ def _fold_profile_of_m(m, m1, s, L):
 
 
 def fold_m_m1_of_delta(Delta, L):
-    """The PARAMETER m and its complement m1 at displacement Delta in [Delta_F, L), Delta_F = 4 pi^2/L: float64: y = -log(m1) from a piecewise polynomial in sqrt(t), t = L (Delta - Delta_F)/pi^2, for Delta L/16 < 12, and from the large-tau expansion of K and E beyond (asymptotics.rewrites.fold_m_m1_of_tau; no iteration); mpmath: Newton in y (newton_fold_y_mp) from the float64 value (this function of fold_f64), one to three steps at 15 to 60 digits. Returns (m, m1).
+    """The PARAMETER m and its complement m1 at displacement Delta in [Delta_F, L), Delta_F = 4 pi^2/L: float64: y = -log(m1) from a piecewise polynomial in sqrt(t), t = L (Delta - Delta_F)/pi^2, for Delta L/16 < 12, and from the large-tau expansion of K and E beyond (asymptotics.rewrites.fold_m_m1_of_tau; no iteration); mpmath: Newton in y (newton_fold_y_mp) from the float64 value (this function of fold_f64), or from the weak-localization series m = sqrt(8 t) + ... for t < 1e-5: 1.5 to 2.6 steps on average at 15 to 60 digits. Returns (m, m1).
 
     Generated from: ``{DF: 4*pi**2/L, scale: 16/L, start: sqrt(tn)*(sqrt(tn)*(sqrt(tn)*(-25*sqrt(tn)/8 + 89*sqrt(2)/32) - 4) + 2*sqrt(2))}``.
     """

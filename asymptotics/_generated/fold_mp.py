@@ -95,7 +95,7 @@ def fold_profile_of_m(s, m, L, m1=None):
 
 
 def fold_m_m1_of_delta(Delta, L):
-    """The PARAMETER m and its complement m1 at displacement Delta in [Delta_F, L), Delta_F = 4 pi^2/L: float64: y = -log(m1) from a piecewise polynomial in sqrt(t), t = L (Delta - Delta_F)/pi^2, for Delta L/16 < 12, and from the large-tau expansion of K and E beyond (asymptotics.rewrites.fold_m_m1_of_tau; no iteration); mpmath: Newton in y (newton_fold_y_mp) from the float64 value (this function of fold_f64), one to three steps at 15 to 60 digits. Returns (m, m1).
+    """The PARAMETER m and its complement m1 at displacement Delta in [Delta_F, L), Delta_F = 4 pi^2/L: float64: y = -log(m1) from a piecewise polynomial in sqrt(t), t = L (Delta - Delta_F)/pi^2, for Delta L/16 < 12, and from the large-tau expansion of K and E beyond (asymptotics.rewrites.fold_m_m1_of_tau; no iteration); mpmath: Newton in y (newton_fold_y_mp) from the float64 value (this function of fold_f64), or from the weak-localization series m = sqrt(8 t) + ... for t < 1e-5: 1.5 to 2.6 steps on average at 15 to 60 digits. Returns (m, m1).
 
     Generated from: ``{DF: 4*pi**2/L, scale: 16/L, start: sqrt(tn)*(sqrt(tn)*(sqrt(tn)*(-25*sqrt(tn)/8 + 89*sqrt(2)/32) - 4) + 2*sqrt(2))}``.
     """
@@ -105,9 +105,10 @@ def fold_m_m1_of_delta(Delta, L):
     Delta = mpmath.mpf(Delta)
     tau = Delta / (16/L)
     tn = max(L * (Delta - (4*mpmath.pi**2/L)) / mpmath.pi**2, 0)  # < 0 by rounding at Delta_F
-    # start: the float64 inversion (y to rounding), or where t is below float64's range the
-    # weak-localization series; beyond tau = 40, y = 2 (tau - log 4) to 1e-33
-    if tn < 1e-300:
+    # start: the weak-localization series for t < 1e-5 (error ~ t^(5/2); the float64 t has a
+    # relative error ~ eps/t there), beyond tau = 40 y = 2 (tau - log 4) (to 1e-33), else the
+    # float64 inversion (y to rounding)
+    if tn < 1e-5:
         y0 = -mpmath.log1p(-min(max(mpmath.sqrt(tn)*(mpmath.sqrt(tn)*(mpmath.sqrt(tn)*(-mpmath.mpf(25)/mpmath.mpf(8)*mpmath.sqrt(tn) + (mpmath.mpf(89)/mpmath.mpf(32))*mpmath.sqrt(2)) - 4) + 2*mpmath.sqrt(2)), 0), mpmath.mpf(1) / 2))
     elif tau > 40:
         y0 = 2 * (tau - mpmath.log(4))
