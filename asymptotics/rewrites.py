@@ -624,31 +624,20 @@ def _fold_large_tau(tau):
     return 2.0 * (lam - math.log(4.0))
 
 
-def _fold_y_core(tau, t, table, S):
-    """:func:`fold_y_of_tau` on flat arrays with pi^2/4 < tau <= 40 (no shortcut cases)."""
-    near = tau < FOLD_LARGE_TAU
-    if near.all():  # no gather and scatter when every element is on one side
-        return _fold_table_eval(np.sqrt(np.maximum(t, 0.0)), table, S)  # t < 0 by rounding at Delta_F
-    if not near.any():
-        return _fold_large_tau(tau)
-    y = np.empty_like(tau)
-    inn, out = np.flatnonzero(near), np.flatnonzero(~near)
-    y[inn] = _fold_table_eval(np.sqrt(np.maximum(t[inn], 0.0)), table, S)
-    y[out] = _fold_large_tau(tau[out])
-    return y
-
-
 def fold_y_of_tau(tau, t, table, S=FOLD_INVERSE_S):
     """y = -log(m1) with E(m) K(m) = tau, to rounding, without iteration.
 
-    Below ``tau = FOLD_LARGE_TAU``: the piecewise polynomial
-    ``table`` (:func:`fold_inverse_table`) in ``s = sqrt(t)``, times s.
-    From there on: ``tau = Lambda + m1 g(Lambda)``, ``Lambda = log(4/k')``,
-    ``g = (Lambda - 1)/4 + Lambda (Lambda - 1/2)/2`` (K and E to first order
-    in m1, DLMF 19.12.1), ``m1 = 16 exp(-2 Lambda)``, solved by two
-    fixed-point passes from ``Lambda = tau``; ``y = 2 (Lambda - log 4)``.
-    Above tau = 40, ``y = 2 (tau - log 4)`` (exact in float64); at or below
-    pi^2/4, 0.  Also a start for :func:`newton_fold_y`.
+    Below ``tau = FOLD_LARGE_TAU``: the piecewise polynomial ``table``
+    (:func:`fold_inverse_table`) in ``s = sqrt(t)``, times s; ``y = 0``
+    where ``t <= 0`` (Delta at Delta_F, or below it by rounding).  From
+    there to tau = 40: ``tau = Lambda + m1 g(Lambda)``, ``Lambda =
+    log(4/k')``, ``g = (Lambda - 1)/4 + Lambda (Lambda - 1/2)/2`` (K and E
+    to first order in m1, DLMF 19.12.1), ``m1 = 16 exp(-2 Lambda)``, solved
+    by two fixed-point passes from ``Lambda = tau``; ``y = 2 (Lambda - log
+    4)``.  Above tau = 40, ``y = 2 (tau - log 4)``: E = 1 and K = log(4/k')
+    to within m1 log(m1) ~ 1e-33, exact in float64 (this also covers m1
+    below the underflow threshold, tau > 372).  Also a start for
+    :func:`newton_fold_y`.
 
     Parameters
     ----------
@@ -664,10 +653,17 @@ def fold_y_of_tau(tau, t, table, S=FOLD_INVERSE_S):
     if tau.shape != t.shape:
         tau, t = np.broadcast_arrays(tau, t)
     shape, tau, t = tau.shape, tau.ravel(), t.ravel()
-    y, act = _fold_split(tau)
-    if isinstance(act, slice):  # every element in (pi^2/4, 40]: no copy
-        return _fold_y_core(tau, t, table, S).reshape(shape)
-    y[act] = _fold_y_core(tau[act], t[act], table, S)
+    near = tau < FOLD_LARGE_TAU
+    if near.all():  # no gather and scatter when every element is in one range
+        return _fold_table_eval(np.sqrt(np.maximum(t, 0.0)), table, S).reshape(shape)
+    y = tau - math.log(4.0)
+    y *= 2.0  # tau > 40; the other two ranges are overwritten
+    inn = np.flatnonzero(near)
+    if inn.size:
+        y[inn] = _fold_table_eval(np.sqrt(np.maximum(t[inn], 0.0)), table, S)
+    mid = np.flatnonzero(~near & (tau <= 40.0))
+    if mid.size:
+        y[mid] = _fold_large_tau(tau[mid])
     return y.reshape(shape)
 
 
