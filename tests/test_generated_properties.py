@@ -386,6 +386,20 @@ def test_fold_inversion(par, lr):
         _check({"Delta": Delta, "L": L, "kappa": kap_m1}, m1, m1_ref, rtol * (1 + kap_m1), atol)
 
 
+def test_fold_inversion_array_mixing_every_range():
+    # One array through all the kernel's ranges (Delta_F itself, the table below Delta L/16 = 12, the large-tau
+    # expansion to 40, the closed form beyond, m1 underflowing beyond 372): each element as it is alone, shape kept.
+    L = 100.0
+    DF = 4 * math.pi**2 / L
+    D = np.array([[DF, DF * (1 + 1e-12), 0.5, 1.2, 1.9199], [1.92, 2.5, 3.2, 3.21, 7.0], [20.0, 59.9, 60.0, 61.0, 99.0]])
+    m, m1 = F.fold_m_m1_of_delta(D, L)
+    assert m.shape == m1.shape == D.shape
+    for i, j in np.ndindex(D.shape):
+        mi, m1i = F.fold_m_m1_of_delta(float(D[i, j]), L)
+        assert (m[i, j], m1[i, j]) == (mi, m1i), (D[i, j], m[i, j], mi)
+    assert (m[0, 0], m1[0, 0]) == (0.0, 1.0) and m1[2, 4] == 0.0 and m[2, 4] == 1.0
+
+
 @pytest.mark.parametrize("L", [4 * math.pi, 10.0, 7.3, 100.0, 1e4])
 def test_fold_inversion_at_delta_F(L):
     # At Delta = Delta_F (the float64 4 pi^2/L) the fold has m = 0 in both backends (a bisection step from
