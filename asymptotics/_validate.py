@@ -10,8 +10,8 @@ offending value.
 from __future__ import annotations
 
 import math
+import sys
 
-import mpmath
 import numpy as np
 
 __all__ = [
@@ -21,21 +21,51 @@ __all__ = [
     "check_interval",
     "check_positive_int",
     "check_commensurate",
+    "fmt",
     "checked",
     "checked_parameter",
 ]
 
 
 def _is_mpf(value):
-    return isinstance(value, mpmath.mpf)
+    # mpmath is not imported for float64 input: a value can be an mpf only once mpmath is loaded
+    mp = sys.modules.get("mpmath")
+    return mp is not None and isinstance(value, mp.mpf)
+
+
+def fmt(value):
+    """A number as a user reads it: ``1.5``, ``3``, never ``np.float64(1.5)``; anything else by ``repr``.
+
+    Examples
+    --------
+    >>> fmt(np.float64(1.5)), fmt(np.int64(3)), fmt("0.3")
+    ('1.5', '3', "'0.3'")
+    """
+    if isinstance(value, (bool, np.bool_)):
+        return repr(bool(value))
+    if isinstance(value, (np.integer, int)):
+        return str(int(value))
+    if isinstance(value, (np.floating, float)):
+        return repr(float(value))
+    if _is_mpf(value):
+        return sys.modules["mpmath"].nstr(value, 17)
+    if isinstance(value, np.ndarray) and value.ndim == 0:
+        return fmt(value.item())
+    return repr(value)
 
 
 def _as_float_array(name, value, rng=None):
+    where = f" in {rng}" if rng else ""
+    # a string ('0.3') or a bool would convert silently; text is data, never a number
+    if isinstance(value, (str, bytes, bool, np.bool_)):
+        raise ValueError(f"{name} must be a real number{where}, got {fmt(value)}")
     try:
-        arr = np.asarray(value, dtype=float)
+        raw = np.asarray(value)
+        if raw.dtype.kind in "USbcV":
+            raise TypeError(raw.dtype)
+        arr = np.asarray(raw, dtype=float)
     except (TypeError, ValueError) as exc:
-        where = f" in {rng}" if rng else ""
-        raise ValueError(f"{name} must be a real number{where}, got {value!r}") from exc
+        raise ValueError(f"{name} must be a real number{where}, got {fmt(value)}") from exc
     return arr
 
 
@@ -49,7 +79,7 @@ def check_finite(name, value):
     arr = _as_float_array(name, value)
     bad = ~np.isfinite(arr)
     if np.any(bad):
-        raise ValueError(f"{name} must be finite (no NaN or inf), got {_first_bad(arr, bad)!r}")
+        raise ValueError(f"{name} must be finite (no NaN or inf), got {fmt(_first_bad(arr, bad))}")
     return value
 
 
@@ -74,23 +104,25 @@ def _interval_failure(name, arr, lo, hi, lo_open, hi_open, rng):
     """The ``ValueError`` for the first offending element of ``arr`` (the slow path, on failure only)."""
     nonfinite = ~np.isfinite(arr)
     if np.any(nonfinite):
-        return ValueError(f"{name} must be finite and lie in {rng}, got {_first_bad(arr, nonfinite)!r}")
+        return ValueError(f"{name} must be finite and lie in {rng}, got {fmt(_first_bad(arr, nonfinite))}")
     bad = np.zeros(arr.shape, dtype=bool)
     if lo is not None:
         bad |= (arr <= lo) if lo_open else (arr < lo)
     if hi is not None:
         bad |= (arr >= hi) if hi_open else (arr > hi)
-    return ValueError(f"{name} must lie in {rng}, got {_first_bad(arr, bad)!r}")
+    return ValueError(f"{name} must lie in {rng}, got {fmt(_first_bad(arr, bad))}")
 
 
-def checked(name, value, lo=None, hi=None, *, lo_open=False, hi_open=False):
+def checked(name, value, lo=None, hi=None, *, lo_open=False, hi_open=False, shown=None):
     """Validate ``value`` like :func:`check_interval` and return it as a float64 array.
 
     The pass over the data is two reductions (``min`` and ``max``, which
     propagate NaN), so that validating costs a small fraction of one
     elliptic-integral call per element; the element-wise search for the
     offending value runs only when the check fails.  0-d input gives a 0-d
-    array (NumPy arithmetic on it returns NumPy scalars).
+    array (NumPy arithmetic on it returns NumPy scalars).  ``shown`` replaces
+    the range in the messages, for a caller whose true range is narrower
+    than ``[lo, hi]`` and is checked next (e.g. ``[0, L)`` with ``L`` an array).
 
     Examples
     --------
@@ -103,12 +135,12 @@ def checked(name, value, lo=None, hi=None, *, lo_open=False, hi_open=False):
     """
     arr = value if type(value) is np.ndarray and value.dtype == np.float64 else None
     if arr is None:
-        arr = _as_float_array(name, value, _range_str(lo, hi, lo_open, hi_open))
+        arr = _as_float_array(name, value, shown or _range_str(lo, hi, lo_open, hi_open))
     if arr.size:
         lo_v, hi_v = arr.min(), arr.max()
         # min/max propagate NaN; an infinite element is one of the two extremes
         if not (math.isfinite(lo_v) and math.isfinite(hi_v) and _in_range(lo_v, hi_v, lo, hi, lo_open, hi_open)):
-            raise _interval_failure(name, arr, lo, hi, lo_open, hi_open, _range_str(lo, hi, lo_open, hi_open))
+            raise _interval_failure(name, arr, lo, hi, lo_open, hi_open, shown or _range_str(lo, hi, lo_open, hi_open))
     return arr
 
 
@@ -121,10 +153,10 @@ def check_interval(name, value, lo, hi, *, lo_open=False, hi_open=False):
     is not mistaken for 0); returns ``value`` unchanged.
     """
     if _is_mpf(value):
-        if not (mpmath.isfinite(value) and _in_range(value, value, lo, hi, lo_open, hi_open)):
+        if not (sys.modules["mpmath"].isfinite(value) and _in_range(value, value, lo, hi, lo_open, hi_open)):
             rng = _range_str(lo, hi, lo_open, hi_open)
-            what = "must be finite and lie in" if not mpmath.isfinite(value) else "must lie in"
-            raise ValueError(f"{name} {what} {rng}, got {value!r}")
+            what = "must be finite and lie in" if not sys.modules["mpmath"].isfinite(value) else "must lie in"
+            raise ValueError(f"{name} {what} {rng}, got {fmt(value)}")
         return value
     checked(name, value, lo, hi, lo_open=lo_open, hi_open=hi_open)
     return value
@@ -161,9 +193,9 @@ def check_positive_int(name, value):
         if isinstance(value, float) and math.isfinite(value) and value.is_integer():
             value = int(value)
         else:
-            raise ValueError(f"{name} must be an integer >= 1, got {value!r}")
+            raise ValueError(f"{name} must be an integer >= 1, got {fmt(value)}")
     if value < 1:
-        raise ValueError(f"{name} must be an integer >= 1, got {value!r}")
+        raise ValueError(f"{name} must be an integer >= 1, got {fmt(value)}")
     return int(value)
 
 
@@ -180,7 +212,7 @@ def check_commensurate(L, *, rtol=1e-12):
     if N < 1 or abs(x - N) > rtol * max(1.0, x):
         raise ValueError(
             f"L must be commensurate, L = N*pi with integer N >= 1, for this formula; "
-            f"got L = {L!r} (L/pi = {x!r})"
+            f"got L = {fmt(L)} (L/pi = {fmt(x)})"
         )
     return N
 
@@ -190,7 +222,7 @@ def check_delta_below_L(Delta, L):
     check_interval("Delta", Delta, 0.0, None)
     d, ll = np.broadcast_arrays(np.asarray(Delta, dtype=float), np.asarray(L, dtype=float))
     if np.any(d >= ll):
-        raise ValueError(f"Delta must lie in [0, L), got Delta = {d[d >= ll].ravel()[0]!r}")
+        raise ValueError(f"Delta must lie in [0, L), got Delta = {fmt(d[d >= ll].ravel()[0])}")
     return Delta
 
 
@@ -205,11 +237,11 @@ def check_delta_fold(Delta, L, Delta_F):
                                     np.asarray(Delta_F, dtype=float))
     nonfinite = ~np.isfinite(d)
     if np.any(nonfinite):
-        raise ValueError(f"Delta must be finite and lie in [Delta_F, L) = [4 pi^2/L, L), got {d[nonfinite].ravel()[0]!r}")
+        raise ValueError(f"Delta must be finite and lie in [Delta_F, L) = [4 pi^2/L, L), got {fmt(d[nonfinite].ravel()[0])}")
     # Delta_F itself is rounded (4 pi^2/L in float64, or an mpmath value rounded to float): a Delta up to
     # 4 float64 ulps below it is Delta_F (the kernels then return m = 0).
     bad = (d < df * (1.0 - 8.9e-16)) | (d >= ll)
     if np.any(bad):
-        raise ValueError(f"Delta must lie in [Delta_F, L) = [4 pi^2/L, L), got Delta = {d[bad].ravel()[0]!r} "
-                         f"(Delta_F = {df[bad].ravel()[0]!r}, L = {ll[bad].ravel()[0]!r})")
+        raise ValueError(f"Delta must lie in [Delta_F, L) = [4 pi^2/L, L), got Delta = {fmt(d[bad].ravel()[0])} "
+                         f"(Delta_F = {fmt(df[bad].ravel()[0])}, L = {fmt(ll[bad].ravel()[0])})")
     return Delta

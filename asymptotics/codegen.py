@@ -43,6 +43,18 @@ few algebraically equal forms (:func:`cheap_form`, checked equal by
 ``simplify`` at generation time).  Each public function says in its name
 whether it takes ``k`` (``..._of_k``) or ``m`` (``..._of_m``, with the
 complement ``m1=``).
+
+Switches between forms are generated too, each where both forms are at
+rounding: the fold inversion (piecewise polynomial, large-tau expansion) and
+the Landau energy ``landau_energy_of_m``: below ``LANDAU_SWITCH_M = 1/64``
+the series ``m^2 (pi^2 a(m) - tau^2 b(m))`` through ``m^10``
+(:func:`landau_split_series`; positive coefficients, truncation below
+1.1e-17 relative to each part, :func:`landau_series_tail_bound`, checked
+when generating), from there the closed form in K, w, q
+(:func:`landau_closed_form`, whose w, q are evaluated by the positive-term
+AGM of :func:`asymptotics.kernels.landau_w_q`; the form in K and R_D loses
+``eps/m`` as m -> 0).  The generated float64 modules import the kernels from
+:mod:`asymptotics.kernels` and never SymPy.
 """
 
 from __future__ import annotations
@@ -74,7 +86,8 @@ from .rewrites import (
 )
 
 __all__ = ["Spec", "modules", "render", "generate", "main", "OUT_DIR", "cheap_form", "fold_weak_series",
-           "SERIES_ORDERS"]
+           "SERIES_ORDERS", "landau_closed_form", "landau_split_series", "landau_series_tail_bound",
+           "LANDAU_SWITCH_M", "LANDAU_SERIES_ORDER"]
 
 OUT_DIR = Path(__file__).resolve().parent / "_generated"
 GENERATOR = "asymptotics.codegen"
@@ -361,15 +374,39 @@ def _limit_specs():
     P_inf = 2 - Delta**2 / 16 * ratio1
     dens = _landau_density()
     dG0 = landau.landau_energy(dens).subs(landau.m, m).subs(landau.tau, tau)
-    dG = cheap_form(to_complement(to_carlson(dG0, m), m, m1))
     coeffs = landau.landau_series(max(SERIES_ORDERS["landau"]), dens)
+    closed = landau_closed_form(dG0)
+    a, b = landau_split_series(LANDAU_SERIES_ORDER, dG0)
+    for j in range(max(SERIES_ORDERS["landau"]) + 1):  # the fast series is the derived one, term by term
+        if sp.expand(coeffs[j].subs(landau.tau, tau) - (sp.pi**2 * a[j] - tau**2 * b[j])) != 0:
+            raise ArithmeticError(f"coefficient {j} of the Landau series: {coeffs[j]} vs pi^2 {a[j]} - tau^2 {b[j]}")
+    bound = landau_series_tail_bound(LANDAU_SERIES_ORDER, LANDAU_SWITCH_M, dG0)
+    if not bound < 2.0**-54:
+        raise ArithmeticError(f"Landau series through m^{LANDAU_SERIES_ORDER} at m = {LANDAU_SWITCH_M}: "
+                              f"truncation bound {bound:.3g} is not below eps/4")
+    series = m**2 * (sp.pi**2 * sp.horner(sum(c * m**j for j, c in enumerate(a[2:])), wrt=m)
+                     - tau**2 * sp.horner(sum(c * m**j for j, c in enumerate(b[2:])), wrt=m))
+    Ks = sp.Symbol("K")  # the name of the kernel variable K(m) in the printed closed form
     specs = [
         Spec("infinite_sheet_P_of_delta", "Delta",
              "Infinite-sheet limit of the fold branch (m -> 1): P = 2 - Delta^2/16 (from (2 - P)/(Delta^2/16) = (2 - m)/E^2).",
              ["Delta_inf"], "", P_inf, backends=("f64",)),
         Spec("landau_energy_of_m", "m, tau, m1=None",
-             "Landau energy Delta G(m, tau) of Eq. (Landau), exact in K, E. Takes the PARAMETER m in (0, 1) or m1.",
-             ["m+", "tau"], "m+", dG, backends=("f64",), origin=dG0, back={m1: 1 - m}),
+             "Landau energy Delta G(m, tau) of Eq. (Landau), exact in K, E. Takes the PARAMETER m in (0, 1) or m1. "
+             f"Below m = {LANDAU_SWITCH_M:g}: the series m^2 (pi^2 a(m) - tau^2 b(m)) through m^{LANDAU_SERIES_ORDER} "
+             f"(positive coefficients; truncation below {bound:.1e} relative to each of a, b); from there the closed "
+             "form in K, w = ((2 - m) E - 2 m1 K)/K and q = 9 m^2 - 12 w, evaluated without cancellation "
+             "(asymptotics.kernels.landau_w_q; the K, E form cancels like eps/m as m -> 0).",
+             ["m+", "tau"], "m+", backends=("f64",),
+             body={"f64": [f"small = m < {LANDAU_SWITCH_M!r}",
+                           "if small.all():",
+                           "    return {series}",
+                           "K, w, q = landau_w_q(m, m1)",
+                           "closed = {closed}",
+                           "if not small.any():",
+                           "    return closed",
+                           "return numpy.where(small, {series}, closed)"]},
+             sub={"series": series, "closed": closed.subs({sp.Symbol("K_"): Ks})}),
     ]
     for j in range(max(SERIES_ORDERS["landau"]) + 1):
         specs.append(Spec(f"landau_coefficient_{j}", "tau", f"Coefficient of m^{j} of the Landau energy Delta G, a polynomial in tau^2.",
@@ -383,12 +420,116 @@ def _limit_specs():
     return specs
 
 
-def _landau_density():
+#: The generated Landau energy takes its series below this m (a speed path: the closed form of
+#: :func:`landau_closed_form` is at rounding on the whole range), through m^LANDAU_SERIES_ORDER.
+LANDAU_SWITCH_M = 1 / 64
+LANDAU_SERIES_ORDER = 10
+
+
+def landau_closed_form(dG0):
+    """Delta G = (8/9) (192 K^2 w/(2 - m) - tau^2 q/(2 - m)^2) in the symbols K, w, q (``K_``, ``w``, ``q``).
+
+    ``w = ((2 - m) E - 2 m1 K)/K`` and ``q = 9 m^2 - 12 w`` are the two
+    combinations of K and E in Delta G that vanish like m^2; the float64 code
+    evaluates them without cancellation (:func:`asymptotics.kernels.landau_w_q`).
+    Raises ``ArithmeticError`` unless the form equals the derived ``dG0``
+    (``simplify`` of the difference, at generation time).
+    """
+    Ks, ws, qs = sp.symbols("K_ w q")
+    closed = sp.Rational(8, 9) * (192 * Ks**2 * ws / (2 - m) - tau**2 * qs / (2 - m) ** 2)
+    w_def = ((2 - m) * E(m) - 2 * (1 - m) * K(m)) / K(m)
+    back = closed.subs(qs, 9 * m**2 - 12 * ws).subs(ws, w_def).subs(Ks, K(m))
+    if sp.simplify(back - dG0) != 0:
+        raise ArithmeticError(f"the K, w, q form of Delta G differs from the derivation: {back} vs {dG0}")
+    return closed
+
+
+@lru_cache(maxsize=None)
+def _landau_split(order, dG0):
+    from fractions import Fraction
+
+    from .rewrites import _ps_inverse, _ps_mul
+
+    n = order
+    ks, es = sp.symbols("k_ e_")
+    num, den = sp.fraction(sp.together(dG0.subs({K(m): sp.pi / 2 * ks, E(m): sp.pi / 2 * es})))
+    # K/(pi/2) = sum ((1/2)_j/j!)^2 m^j, E/(pi/2) = sum ((1/2)_j/j!)^2 m^j/(1 - 2j)  (DLMF 19.5.1, 19.5.2)
+    c, kser, eser = Fraction(1), [], []
+    for j in range(n + 1):
+        kser.append(c * c)
+        eser.append(c * c / (1 - 2 * j))
+        c *= Fraction(2 * j + 1, 2 * j + 2)
+
+    def series(poly):
+        out = {}
+        for (pk, pe, pm, pt, ppi), coef in sp.Poly(sp.expand(poly), ks, es, m, tau, sp.pi).terms():
+            s = [Fraction(1)] + [Fraction(0)] * n
+            for _ in range(pk):
+                s = _ps_mul(s, kser, n)
+            for _ in range(pe):
+                s = _ps_mul(s, eser, n)
+            s = [Fraction(0)] * pm + s[: n + 1 - pm]
+            acc = out.setdefault((ppi, pt), [Fraction(0)] * (n + 1))
+            cf = sp.Rational(coef)
+            for i, v in enumerate(s):
+                acc[i] += Fraction(int(cf.p), int(cf.q)) * v
+        return out
+
+    dens = series(den)
+    if len(dens) != 1:
+        raise ArithmeticError(f"the denominator of Delta G is not one power of pi and tau: {den}")
+    (dpi, dtau), dser = next(iter(dens.items()))
+    inv = _ps_inverse(dser, n)
+    parts = {(ppi - dpi, pt - dtau): _ps_mul(s, inv, n) for (ppi, pt), s in series(num).items() if any(s)}
+    if set(parts) != {(2, 0), (0, 2)}:
+        raise ArithmeticError(f"Delta G is not pi^2 a(m) - tau^2 b(m): powers {sorted(parts)}")
+    a, b = parts[(2, 0)], [-x for x in parts[(0, 2)]]
+    if a[0] or a[1] or b[0] or b[1]:
+        raise ArithmeticError("Delta G does not start at m^2")
+    return tuple(a), tuple(b)
+
+
+def landau_split_series(order: int, dG0=None) -> tuple:
+    """``(a, b)``: Delta G = m^2 ... = sum_j (pi^2 a_j - tau^2 b_j) m^j through m^order, exact fractions.
+
+    From the closed form of :func:`asymptotics.landau.landau_energy` and the
+    hypergeometric series of K and E, by rational arithmetic (order 40 in
+    seconds; ``landau.landau_series`` by ``sympy.series`` takes 26 s at
+    order 16).  Equal to ``landau.landau_series`` term by term (checked when
+    generating and in ``tests/test_codegen.py``).  All ``a_j, b_j`` with
+    j >= 2 are positive, so each sum is evaluated without cancellation.
+    """
     from . import landau
 
-    dens = landau.density_from_engine()
-    # (1, 1/4, 1/16): the density the multiple-scale engine derives (see asymptotics.landau)
-    return dens[0] if dens else landau.Density(1, sp.Rational(1, 4), sp.Rational(1, 16))
+    if dG0 is None:
+        dG0 = landau.landau_energy(_landau_density()).subs(landau.m, m).subs(landau.tau, tau)
+    a, b = _landau_split(order, dG0)
+    return [sp.Rational(x.numerator, x.denominator) for x in a], [sp.Rational(x.numerator, x.denominator) for x in b]
+
+
+def landau_series_tail_bound(order: int, m_switch: float, dG0=None, check_to: int = 4) -> float:
+    """Bound of the relative truncation error of a(m), b(m) through m^order at m = m_switch.
+
+    For j > order the coefficients fall monotonically (``a_{j+1} <= a_j``,
+    checked through ``check_to`` times the order; the ratio rises towards 1,
+    the radius of convergence), so the tail of ``a`` is at most
+    ``a_{order+1} m^(order+1)/(1 - m)`` and ``a(m) >= a_2 m^2``: the bound is
+    ``max over (a, b) of c_{order+1} m^(order-1)/(c_2 (1 - m))``.
+    """
+    a, b = landau_split_series(check_to * order, dG0)
+    out = 0.0
+    for c in (a, b):
+        if any(c[j + 1] > c[j] for j in range(order + 1, len(c) - 1)) or any(x <= 0 for x in c[2:]):
+            raise ArithmeticError("the Landau series coefficients are not positive and falling beyond the order")
+        out = max(out, float(c[order + 1] / c[2]) * m_switch ** (order - 1) / (1 - m_switch))
+    return out
+
+
+def _landau_density():
+    """The engine's order-eps^4 density of the paper's model (an engine failure is an error)."""
+    from .multiscale import envelope_density
+
+    return envelope_density()
 
 
 def fold_weak_series(order: int) -> dict:
@@ -719,7 +860,8 @@ def render() -> dict:
         lines += [f"import {mod}" for mod in imports]
         lines += ["", _VALIDATE_IMPORT]
         if backend == "f64":
-            lines += ["from asymptotics.rewrites import fold_m_m1_of_tau, newton_periodic_m  # noqa: F401"]
+            # the SymPy-free kernels: importing a float64 module imports no SymPy
+            lines += ["from asymptotics.kernels import fold_m_m1_of_tau, landau_w_q, newton_periodic_m  # noqa: F401"]
         else:
             lines += ["from asymptotics.rewrites import newton_fold_y_mp, newton_periodic_m_mp  # noqa: F401"]
         lines += ["", f"__all__ = {[spc.name for spc in specs]!r}"]

@@ -14,10 +14,9 @@ The G_1 density is taken as input,
     G_1 = int g ds,   g = a H'^2 + b H^2 - c H^4,
 
 so that everything below follows from whatever the multiple-scale engine
-derives (:func:`default_density` reads a, b, c from
-:func:`asymptotics.multiscale.leading_order` when that module imports; else it
-falls back to the paper's printed ratios with the scale fixed by
-:func:`wrinkle_consistency`).  The paper's printed Eq. (energy4) has
+derives (:func:`asymptotics.multiscale.envelope_density` reads a, b, c from
+:func:`asymptotics.multiscale.leading_order`; a failure there is an error,
+never replaced by the paper's numbers).  The paper's printed Eq. (energy4) has
 a, b, c = 1/2, 1/8, 1/32; the engine (and the consistency relation
 dG/dP = -Delta on the wrinkle branch) give 1, 1/4, 1/16: the same amplitude
 equation, energies twice as large.  Energies that are compared at equal load
@@ -74,6 +73,7 @@ import sympy as sp
 from sympy.calculus.euler import euler_equations
 
 from . import model
+from .multiscale import Density, envelope_density
 from .jacobi import (
     E,
     K,
@@ -99,8 +99,7 @@ __all__ = [
     "r",
     "Density",
     "PAPER_ENERGY4",
-    "density_from_multiscale",
-    "default_density",
+    "envelope_density",
     "amplitude_equation",
     "constant_solutions",
     "delta_density",
@@ -141,105 +140,8 @@ _H = sp.Function("H", real=True)
 
 
 # =========================================================================== the G_1 density
-@dataclass(frozen=True)
-class Density:
-    """The G_1 density g = a H'^2 + b H^2 - c H^4 (a density of ``int ds``).
-
-    ``beta = b/a`` and ``gamma = 2 c/a`` are the coefficients of the
-    amplitude equation H'' = beta H - gamma H^3.
-
-    Parameters
-    ----------
-    a, b, c : Expr
-        The coefficients (rational numbers for the paper's problem).
-    source : str
-        Where the numbers came from.
-
-    Examples
-    --------
-    >>> from asymptotics.fold import PAPER_ENERGY4
-    >>> PAPER_ENERGY4.beta, PAPER_ENERGY4.gamma
-    (1/4, 1/8)
-    """
-
-    a: sp.Expr
-    b: sp.Expr
-    c: sp.Expr
-    source: str = ""
-
-    def expr(self, H=None):
-        H = _H(S) if H is None else H
-        return self.a * sp.diff(H, S) ** 2 + self.b * H**2 - self.c * H**4
-
-    @property
-    def beta(self):
-        return sp.nsimplify(self.b / self.a)
-
-    @property
-    def gamma(self):
-        return sp.nsimplify(2 * self.c / self.a)
-
-    def scaled(self, factor, source=None):
-        f = sp.nsimplify(factor)
-        return Density(self.a * f, self.b * f, self.c * f, source or f"{self.source} x {f}")
-
-
 #: Eq. (energy4) as printed: G_1 = 1/2 int (H'^2 - H^4/16 + H^2/4) ds.
 PAPER_ENERGY4 = Density(sp.Rational(1, 2), sp.Rational(1, 8), sp.Rational(1, 32), "paper Eq. (energy4) as printed")
-
-
-def _coefficients_of(g, H):
-    """(a, b, c) of a density a H'^2 + b H^2 - c H^4 in the applied function H(S)."""
-    X, Y = sp.symbols("X Y")
-    poly = sp.Poly(sp.expand(g.subs(sp.diff(H, S), X).subs(H, Y)), X, Y)
-    allowed = {(2, 0), (0, 2), (0, 4)}
-    extra = [mon for mon in poly.monoms() if mon not in allowed]
-    if extra:
-        raise ValueError(f"the density has terms beyond a H'^2 + b H^2 - c H^4: {g}")
-    return poly.coeff_monomial(X**2), poly.coeff_monomial(Y**2), -poly.coeff_monomial(Y**4)
-
-
-def density_from_multiscale():
-    """The G_1 density derived by :mod:`asymptotics.multiscale`, or None if it is unavailable.
-
-    Reads ``leading_order().G1`` (a density of ``int ds`` in ``H_1(S)``).
-    """
-    try:
-        from . import multiscale
-    except Exception:  # noqa: BLE001 - the engine is optional: the fold branch is generic in (a, b, c)
-        return None
-    lead = getattr(multiscale, "leading_order", None)
-    if lead is None:
-        return None
-    try:
-        G1 = getattr(lead(), "G1", None)
-    except Exception:  # noqa: BLE001 - an engine under construction must not break the fold branch
-        return None
-    if G1 is None:
-        return None
-    funcs = list(G1.atoms(sp.core.function.AppliedUndef))
-    if len(funcs) != 1 or funcs[0].args != (S,):
-        return None
-    try:
-        a, b, c = _coefficients_of(G1, funcs[0])
-    except ValueError:
-        return None
-    return Density(a, b, c, "asymptotics.multiscale.leading_order().G1")
-
-
-@lru_cache(maxsize=None)
-def default_density() -> Density:
-    """The engine's density if available; else the printed ratios with the consistent scale.
-
-    The fallback keeps the ratios b/a and c/a of Eq. (energy4) (they fix the
-    amplitude equation) and rescales so that :func:`wrinkle_consistency`
-    holds, i.e. multiplies the printed density by 2.
-    """
-    d = density_from_multiscale()
-    if d is not None:
-        return d
-    factor = 1 / wrinkle_consistency(PAPER_ENERGY4)["ratio"]
-    return PAPER_ENERGY4.scaled(factor, "paper Eq. (energy4) ratios, scale fixed by dG/dP = -Delta")
 
 
 def amplitude_equation(density: Density):
@@ -471,11 +373,11 @@ def jacobi_solution(name: str, density: Density | None = None, jmax: int = 8) ->
     name : str
         One of :data:`GLAISHER`.
     density : Density, optional
-        Default :func:`default_density`.
+        Default: the engine's, :func:`asymptotics.multiscale.envelope_density`.
     jmax : int
         Largest j tried for the hinged condition kappa eps L/2 = j K.
     """
-    density = default_density() if density is None else density
+    density = envelope_density() if density is None else density
     beta, gamma = density.beta, density.gamma
     f = glaisher(name, u, m)
     X, Y, pp, qq = sp.symbols("X Y p q")
@@ -587,7 +489,7 @@ def twelve(density: Density | None = None, with_trends: bool = True) -> dict:
     "physical": bool}}``, where ``physical`` means: real kappa and A on some
     m-range, even, bounded on the sheet, and hinged for some j.
     """
-    density = default_density() if density is None else density
+    density = envelope_density() if density is None else density
     out = {}
     for name in GLAISHER:
         sol = jacobi_solution(name, density)
@@ -655,7 +557,7 @@ def _antiderivative_sn(expr):
 
 @lru_cache(maxsize=None)
 def derive(density: Density | None = None) -> FoldBranch:
-    """Derive the fold branch from a G_1 density (default :func:`default_density`); cached.
+    """Derive the fold branch from a G_1 density (default: the engine's, :func:`asymptotics.multiscale.envelope_density`); cached.
 
     Examples
     --------
@@ -668,7 +570,7 @@ def derive(density: Density | None = None) -> FoldBranch:
     >>> sp.simplify(b.kappa - 1 / (2 * sp.sqrt(2 - m)))
     0
     """
-    density = default_density() if density is None else density
+    density = envelope_density() if density is None else density
     amp = amplitude_equation(density)
     sol = jacobi_solution("dn", density)
     kap = _on_unit_interval(sp.sqrt(sol.kappa2))
@@ -772,7 +674,7 @@ def mode_energies(n_max: int = 3, tau_over_tauF=3.5, D_over_DF=10, density: Dens
     density; the equal-displacement numbers do, so they are also returned for
     the printed Eq. (energy4) (``printed_scale``).
     """
-    density = default_density() if density is None else density
+    density = envelope_density() if density is None else density
     b = derive(density)
     sol = b.solution
     from .printing import lambdify
@@ -835,7 +737,7 @@ def family_energy(name: str, tau_over_tauF, density: Density | None = None, dps:
     """
     from .printing import lambdify
 
-    density = default_density() if density is None else density
+    density = envelope_density() if density is None else density
     sol = jacobi_solution(name, density)
     if sol.real_range == sp.S.EmptySet or not sol.hinged_j:
         return None
@@ -877,7 +779,7 @@ def weak_series(order: int = 8, density: Density | None = None) -> dict:
     2 - P = (pi^2/L^2) p(m); both d and p are polynomials with rational
     coefficients.
     """
-    b = derive(default_density() if density is None else density)
+    b = derive(envelope_density() if density is None else density)
     d = sp.expand(series_m0(b.Delta * L / sp.pi**2, m, order + 1))
     p = sp.expand(series_m0((2 - b.P) * L**2 / sp.pi**2, m, order + 1))
     return {"Delta": d, "P": p}
@@ -922,7 +824,7 @@ def weak_amplitudes(order: int = 3, density: Density | None = None) -> dict:
     displacement, m = m(r) from :func:`weak_elimination` with
     r = sqrt(L (Delta - Delta_F))/pi.
     """
-    b = derive(default_density() if density is None else density)
+    b = derive(envelope_density() if density is None else density)
     Uc = sp.Symbol("U", positive=True)
     A0 = sp.expand(series_m0(b.A0, m, order + 1))
     dnU = series_m0(dn(Uc, m), m, order + 1)
@@ -947,7 +849,7 @@ def strong_series(n: int = 3, density: Density | None = None) -> dict:
     ``Delta L/(16 K)`` (= E(m)), of ``(2 - P) L^2/(16 K^2)`` (= 2 - m), and of
     ``(2 - P)/(Delta^2/16)``, which is exactly (2 - m)/E(m)^2 on the fold branch.
     """
-    b = derive(default_density() if density is None else density)
+    b = derive(envelope_density() if density is None else density)
     rD = sp.simplify(b.Delta * L / (16 * K(m)))
     rP = sp.simplify((2 - b.P) * L**2 / (16 * K(m) ** 2))
     ratio = sp.simplify((2 - b.P) / (b.Delta**2 / 16))
@@ -971,7 +873,7 @@ def xi_equals_L(dps: int = 30, density: Density | None = None):
     mpmath.findroot at ``dps`` digits, certified by a second solve at
     ``dps + 10`` digits.
     """
-    b = derive(default_density() if density is None else density)
+    b = derive(envelope_density() if density is None else density)
     from .printing import lambdify
 
     ratio = lambdify(m, sp.simplify(b.xi / L), backend="mpmath")
@@ -993,7 +895,7 @@ def observed_critical(ms=("0.1", "0.3"), dps: int = 30, density: Density | None 
     For each m: (2 - P(m))/(8 pi^2/L^2) and Delta(m)/(4 pi^2/L) (both free of L),
     and the inverse question: the m at which Delta exceeds Delta_F by 0.4%.
     """
-    b = derive(default_density() if density is None else density)
+    b = derive(envelope_density() if density is None else density)
     from .printing import lambdify
 
     pr = lambdify(m, sp.simplify((2 - b.P) / (2 - b.P_F)), backend="mpmath")
@@ -1020,7 +922,7 @@ def slopes(order: int = 3, density: Density | None = None) -> dict:
     """
     from . import periodic
 
-    b = derive(default_density() if density is None else density)
+    b = derive(envelope_density() if density is None else density)
     ser = periodic.series_in_delta(order)
     dl = periodic.delta_ratio
     Pp = ser["P"]

@@ -22,9 +22,9 @@ The order-``eps**4`` energy is taken as an **input**: a density
 integrated over the fast variable ``s`` while the prime is ``d/dS`` (the
 paper's Eq. (energy4) mixes the two in the same way; read with ``int dS``
 instead, the normalised energy below would depend on ``L`` separately and
-could not take the paper's form).  The coefficients are a :class:`Density`;
-:func:`density_from_engine` reads them from :mod:`asymptotics.multiscale`
-when that module provides them.  Eq. (energy4) as printed is
+could not take the paper's form).  The coefficients are a
+:class:`asymptotics.multiscale.Density`; :func:`asymptotics.multiscale.envelope_density`
+derives them for a model (and raises if it cannot).  Eq. (energy4) as printed is
 ``(a, b, c) = (1/2, 1/8, 1/32)``; the paper's own ``G_W = L eps**4/4`` needs
 ``(1, 1/4, 1/16)`` (see :func:`wrinkle_energy`), which is what the engine
 derives.  Everything below is linear in ``(a, b, c)``: an overall factor of
@@ -49,7 +49,7 @@ What is derived here, and how (no result is typed in)
   ``Delta G = N L (G - G_W)/eps**2`` (:func:`landau_energy`, ``N = 32`` as
   printed), its series in ``m`` to any order (:func:`landau_series`);
 * Eq. (bcm) ``kappa tau = 2 K(m)`` as ``tau(m) = 4 sqrt(2 - m) K(m)``
-  (:func:`bcm_tau`), ``tau_F = tau(0)`` (:data:`tau_F` via :func:`tau_critical`),
+  (:func:`bcm_tau`), ``tau_F = tau(0)`` (:func:`tau_critical`),
   the monotonicity certificate ``D(m) = (2 - m) E - 2 (1 - m) K``,
   ``D(0) = 0``, ``D' = 3 (K - E)/2 > 0`` (:func:`bcm_monotonicity`);
 * the order parameter near the threshold, from Eq. (bcm) inverted
@@ -61,7 +61,7 @@ What is derived here, and how (no result is typed in)
   ``Delta(m)`` (:func:`fold_branch`) and the slopes ``dP/dDelta`` on both
   sides of the transition (:func:`transition_slopes`).
 
-Notation (paper -> code): m -> ``m``, tau -> ``tau``, tau_F -> ``tau_F``,
+Notation (paper -> code): m -> ``m``, tau -> ``tau``, tau_F -> ``tau_critical()``,
 S -> ``S``, H_1^* -> :func:`H1star`, G_W -> :func:`wrinkle_energy`,
 Delta G -> :func:`landau_energy`, kappa -> :func:`kappa`.
 
@@ -74,7 +74,6 @@ control-parameter-Deltacc); DLMF 22.13 (derivatives), 22.16.14 (epsilon),
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from functools import lru_cache
 
 import sympy as sp
@@ -82,6 +81,7 @@ from sympy.core.function import AppliedUndef
 
 from . import model
 from ._validate import check_positive_int
+from .multiscale import Density, envelope_density
 from .jacobi import E, K, cn, dn, jacobi_epsilon, jacobi_reduce, sn
 
 __all__ = [
@@ -92,7 +92,7 @@ __all__ = [
     "eps",
     "Density",
     "density_symbols",
-    "density_from_engine",
+    "envelope_density",
     "sn_moments",
     "period_integral",
     "envelope_integrals",
@@ -104,7 +104,6 @@ __all__ = [
     "landau_series",
     "bcm_tau",
     "tau_critical",
-    "tau_F",
     "bcm_monotonicity",
     "m_of_tau_series",
     "landau_minimiser_series",
@@ -123,62 +122,9 @@ eps = sp.Symbol("epsilon", positive=True)  # (2 - P)^(1/2)
 _r = sp.Symbol("r", positive=True)  # x^(1/2)
 
 
-@dataclass(frozen=True)
-class Density:
-    """Coefficients of the order-eps^4 density ``a H'^2 + b H^2 - c H^4`` (``int ds``)."""
-
-    a: sp.Expr
-    b: sp.Expr
-    c: sp.Expr
-
-    def __iter__(self):
-        return iter((self.a, self.b, self.c))
-
-    def scaled(self, factor):
-        """The same density times ``factor`` (an overall prefactor)."""
-        return Density(*(sp.nsimplify(factor) * v for v in self))
-
-    def as_tuple(self):
-        return (self.a, self.b, self.c)
-
-
 def density_symbols() -> Density:
     """A density with free positive symbols ``a, b, c`` (the general case)."""
     return Density(*sp.symbols("a b c", positive=True))
-
-
-def density_from_engine():
-    """The order-eps^4 density of :mod:`asymptotics.multiscale`, or ``None`` if unavailable.
-
-    Reads ``multiscale.leading_order().G1`` (a density of ``int ds`` in
-    ``H_1(S)`` and ``H_1'(S)``) and returns its coefficients as a
-    :class:`Density`, after checking that it has exactly the form
-    ``a H'^2 + b H^2 - c H^4``.
-
-    Returns
-    -------
-    tuple or None
-        ``(Density, source)``, or ``None`` when the engine does not import or
-        its density has another form.
-    """
-    try:
-        from . import multiscale as ms
-        g1 = ms.leading_order().G1
-    except Exception:  # the engine is developed in parallel; absent or broken means "no input"
-        return None
-    funcs = [f for f in g1.atoms(sp.core.function.AppliedUndef)]
-    if len(funcs) != 1:
-        return None
-    H = funcs[0]
-    h0, h1 = sp.symbols("h0 h1")
-    frozen = sp.expand(g1.subs(sp.Derivative(H, H.args[0]), h1).subs(H, h0))
-    if frozen.has(sp.Derivative) or frozen.free_symbols - {h0, h1}:
-        return None
-    poly = sp.Poly(frozen, h0, h1)
-    if set(poly.monoms()) - {(0, 2), (2, 0), (4, 0)}:
-        return None
-    dens = Density(poly.coeff_monomial(h1**2), poly.coeff_monomial(h0**2), -poly.coeff_monomial(h0**4))
-    return dens, "asymptotics.multiscale.leading_order().G1"
 
 
 # ---------------------------------------------------------------------------
@@ -404,12 +350,17 @@ def bcm_tau(mm=m):
     return sp.simplify(sol[0])
 
 
+@lru_cache(maxsize=None)
 def tau_critical():
-    """``tau_F = tau(m = 0)`` of Eq. (bcm): the lowest ``tau`` at which a fold exists."""
+    """``tau_F = tau(m = 0)`` of Eq. (bcm): the lowest ``tau`` at which a fold exists (cached).
+
+    Examples
+    --------
+    >>> from asymptotics.landau import tau_critical
+    >>> tau_critical()
+    2*sqrt(2)*pi
+    """
     return sp.nsimplify(sp.simplify(bcm_tau(sp.Integer(0))))
-
-
-tau_F = tau_critical()
 
 
 def bcm_monotonicity() -> dict:
@@ -478,7 +429,7 @@ def m_of_tau_series(n_terms: int = 3) -> sp.Expr:
 
     Returned as a polynomial in ``r = x**(1/2)`` (symbol ``r``).
     """
-    f = sp.series(bcm_tau() / tau_F - 1, m, 0, n_terms + 3).removeO()
+    f = sp.series(bcm_tau() / tau_critical() - 1, m, 0, n_terms + 3).removeO()
     return _revert_half_power(f, n_terms)
 
 
@@ -490,7 +441,7 @@ def landau_minimiser_series(density: Density, order: int, n_terms: int = 3, norm
     """
     co = landau_series(order, density, norm)
     poly = sum(co[j] * m**j for j in range(order + 1))
-    dpoly = sp.expand(sp.diff(poly, m) / m).subs(tau, tau_F * (1 + _r**2))
+    dpoly = sp.expand(sp.diff(poly, m) / m).subs(tau, tau_critical() * (1 + _r**2))
     return _half_power_root(lambda ms: dpoly.subs(m, ms), n_terms, "minimiser")
 
 
@@ -534,7 +485,7 @@ def critical_values() -> dict:
     * The fold branch at ``m = 0`` (:func:`fold_branch`).
     """
     Lsym = model.L
-    PF = 2 - (tau_F / Lsym) ** 2
+    PF = 2 - (tau_critical() / Lsym) ** 2
     Dsym = sp.Symbol("D")
     DF = sp.solve(sp.Eq(PF, 2 * (1 - Dsym / Lsym)), Dsym)[0]
     fb = fold_branch()
@@ -584,8 +535,12 @@ def transition_slopes(density: Density) -> dict:
 
 # --------------------------------------------------------------------------- envelope parity, next-order point
 @lru_cache(maxsize=None)
-def envelope_modes(n_max: int = 2) -> dict:
+def envelope_modes(n_max: int = 2, sheet=None) -> dict:
     r"""Stability of the uniform wrinkle envelope to the hinged Neumann modes, from the engine's G_1.
+
+    For any model whose envelope end conditions are Neumann (H' = 0 at both
+    ends, :func:`asymptotics.multiscale.envelope_end_conditions`: hinged ends);
+    default the paper's.  Other ends raise ``ValueError``.
 
     The envelope H = H_W + d cos(n pi (S + tau/2)/tau) meets Eq. (bcH),
     H'(+-tau/2) = 0, for every n; n odd is odd about the centre (lopsided),
@@ -618,7 +573,11 @@ def envelope_modes(n_max: int = 2) -> dict:
         raise ValueError(f"n_max must be an integer >= 2 (the first even mode), got {n_max}")
     from . import fold, multiscale
 
-    lo = multiscale.leading_order()
+    lo = multiscale.leading_order(sheet)
+    ends = multiscale.envelope_end_conditions(sheet)
+    if ends["kind"] != "neumann":
+        raise ValueError(f"model {lo.sheet.name!r}: its envelope ends are {ends['kind']} "
+                         f"({ends['right_condition']} = 0), not H' = 0; the Neumann modes do not apply")
     S = multiscale.S
     (H,) = [f for f in lo.G1.atoms(AppliedUndef)]
     HW = lo.constant_solutions[-1]
@@ -653,8 +612,9 @@ def envelope_modes(n_max: int = 2) -> dict:
             "Delta_n": sp.simplify(Lsym * lead * (tn / Lsym) ** 2),
             "dDelta": sp.simplify(over_sheet(2 * HW * mode)),
         }
-    DF = fold.derive().Delta_F
-    return {"tau": tau, "H_W": HW, "modes": out, "Delta_F": DF, "ratio": sp.simplify(out[1]["Delta_n"] / DF)}
+    DF = fold.derive(multiscale.envelope_density(sheet)).Delta_F
+    return {"tau": tau, "H_W": HW, "modes": out, "Delta_F": DF, "ratio": sp.simplify(out[1]["Delta_n"] / DF),
+            "P_W": lo.P_W}
 
 
 @lru_cache(maxsize=None)

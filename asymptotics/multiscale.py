@@ -103,6 +103,10 @@ from . import model
 __all__ = [
     "P_W",
     "Ansatz",
+    "Density",
+    "density_coefficients",
+    "envelope_density",
+    "envelope_end_conditions",
     "Expansion",
     "LeadingOrder",
     "Mode",
@@ -226,10 +230,26 @@ def wavenumber_series(k0=1, corrections=()) -> sp.Expr:
     return sp.sympify(k0) + sum(c * eps ** (2 * i + 2) for i, c in enumerate(corrections))
 
 
-def fold_density() -> sp.Expr:
-    """The density of G = E - P Delta, built from the model's Eqs. (ener-h), (delta-h)."""
-    m = model.derive()
-    return m.energy_h - model.P * m.delta_h
+def fold_density(sheet: model.SheetModel | None = None) -> sp.Expr:
+    """The density of G = E - P Delta of a model (default the paper's), Eqs. (ener-h), (delta-h).
+
+    The model's energy density e(phi, phi', h) is written in h with
+    phi = asin(h') and phi' = h''/sqrt(1 - h'^2) (the branch |phi| < pi/2).
+    """
+    sheet = model.FLUID_HINGED if sheet is None else sheet
+    if sheet == model.FLUID_HINGED:
+        # the Sec. II chain (Eqs. (ener-h), (delta-h)), whose simplified form the audit quotes
+        m = model.derive(sheet)
+        return m.energy_h - model.P * m.delta_h
+    return _density_in_h(sheet) - model.P * delta_density()
+
+
+def _density_in_h(sheet):
+    e = sheet.bound_energy
+    hs, s = model.h, model.s
+    sym = model.ENERGY_SYMBOLS
+    dh, ddh = hs.diff(s), hs.diff(s, 2)
+    return sp.simplify(e.xreplace({sym["dphi"]: ddh / sp.sqrt(1 - dh**2), sym["phi"]: sp.asin(dh), sym["h"]: hs}))
 
 
 def delta_density() -> sp.Expr:
@@ -733,7 +753,7 @@ def boundary_under_hinged(expansion: Expansion, n: int, funcs=None) -> sp.Expr:
 
 
 # --------------------------------------------------------------------------- leading order (paper Sec. IV A)
-def neutral_curve(N: int = 3) -> dict:
+def neutral_curve(N: int = 3, sheet: model.SheetModel | None = None) -> dict:
     """P_W(k_c) from G_0 = 0, its minimum, and the eps^3 term that selects k_c.
 
     With P = P_W - eps^2 and a symbolic carrier k_c, G_0 = int g_2 ds is the
@@ -743,14 +763,25 @@ def neutral_curve(N: int = 3) -> dict:
     other c_n is positive, so G_0 >= 0 with equality iff A_1n = B_1n = 0,
     n != 1.  The eps^3 term couples H_1 and B_11 through H_1 B_11' - H_1' B_11
     with a coefficient proportional to dP_W/dk_c: it vanishes at the same k_c.
+
+    A model whose neutral curve has no minimum at a finite k_c > 0 (the
+    elastica without foundation: P_W = k^2) has no wrinkle: ``ValueError``.
     """
     ans = Ansatz.general(1, N, sine=True)
-    ex = expand(ansatz=ans, order=3, load=load_series(P_W), wavenumber=k_c)
+    ex = expand(fold_density(sheet), ans, 3, load_series(P_W), k_c)
     g2 = ex.g[2]
     H1 = _amplitude(1, 1, "cos")
     c1 = sp.expand(g2).coeff(H1, 2)
-    PW_of_k = sp.solve(sp.Eq(c1, 0), P_W)[0]
-    crit = [r for r in sp.solve(sp.diff(PW_of_k, k_c), k_c) if r.is_positive]
+    name = (sheet or model.FLUID_HINGED).name
+    sols = sp.solve(sp.Eq(c1, 0), P_W)
+    if len(sols) != 1:
+        raise ValueError(f"model {name!r}: the neutral curve is not one load P_W(k_c): {sols}")
+    PW_of_k = sols[0]
+    crit = [r for r in sp.solve(sp.diff(PW_of_k, k_c), k_c)
+            if r.is_positive and sp.diff(PW_of_k, k_c, 2).subs(k_c, r).is_positive]
+    if len(crit) != 1:
+        raise ValueError(f"model {name!r} has no wrinkle: its neutral curve P_W(k_c) = {sp.simplify(PW_of_k)} "
+                         f"has {'no' if not crit else 'more than one'} minimum at a finite k_c > 0")
     k_star = crit[0]
     PW_star = sp.simplify(PW_of_k.subs(k_c, k_star))
     coeffs = {}
@@ -783,11 +814,99 @@ class LeadingOrder:
     constant_solutions: tuple
     wrinkle_energy_per_length: sp.Expr  # g_4 at H_1 = sqrt(2): G_W = this * L eps^4
     boundary: sp.Expr  # boundary term of g_4 (a multiple of H_1 H_1')
+    wrinkle_amplitude: sp.Expr = None  # the positive constant solution (sqrt(2) for the paper's sheet)
+    P_W: sp.Expr = None  # the threshold load of the neutral curve
+    k_c: sp.Expr = None  # the carrier wavenumber
+    sheet: object = None  # the model
 
 
-@cache
-def leading_order() -> LeadingOrder:
-    """G_0, G_1, the amplitude equation and the wrinkle solution (P = 2 - eps^2, k_c = 1).
+@dataclass(frozen=True)
+class Density:
+    """The order-eps^4 envelope density g = a H'^2 + b H^2 - c H^4 (a density of ``int ds``).
+
+    ``beta = b/a`` and ``gamma = 2 c/a`` are the coefficients of the
+    amplitude equation H'' = beta H - gamma H^3.  The one density type of
+    the toolkit: :mod:`asymptotics.fold` and :mod:`asymptotics.landau` take
+    it; :func:`envelope_density` derives it for a model.
+
+    Examples
+    --------
+    >>> from asymptotics.multiscale import Density
+    >>> import sympy as sp
+    >>> d = Density(sp.Rational(1, 2), sp.Rational(1, 8), sp.Rational(1, 32), "printed")
+    >>> d.beta, d.gamma
+    (1/4, 1/8)
+    """
+
+    a: sp.Expr
+    b: sp.Expr
+    c: sp.Expr
+    source: str = field(default="", compare=False)
+
+    def __post_init__(self):
+        for name in ("a", "b", "c"):
+            object.__setattr__(self, name, sp.sympify(getattr(self, name)))
+
+    def expr(self, H=None):
+        """a H'^2 + b H^2 - c H^4 for the applied function ``H`` (default H(S))."""
+        H = sp.Function("H", real=True)(S) if H is None else H
+        return self.a * sp.diff(H, S) ** 2 + self.b * H**2 - self.c * H**4
+
+    def __iter__(self):
+        return iter((self.a, self.b, self.c))
+
+    def as_tuple(self):
+        return (self.a, self.b, self.c)
+
+    @property
+    def beta(self):
+        return sp.nsimplify(self.b / self.a)
+
+    @property
+    def gamma(self):
+        return sp.nsimplify(2 * self.c / self.a)
+
+    def scaled(self, factor, source=None):
+        """The same density times ``factor`` (an overall prefactor)."""
+        f = sp.nsimplify(factor)
+        return Density(self.a * f, self.b * f, self.c * f, source or f"{self.source} x {f}")
+
+
+def density_coefficients(g, H) -> tuple:
+    """(a, b, c) of a density a H'^2 + b H^2 - c H^4 in the applied function H(S); ValueError otherwise."""
+    X, Y = sp.symbols("X Y")
+    frozen = sp.expand(g.subs(sp.diff(H, S), X).subs(H, Y))
+    if frozen.has(sp.Derivative) or frozen.free_symbols - {X, Y}:
+        raise ValueError(f"the envelope density is not a polynomial in H and H' alone: {g}")
+    poly = sp.Poly(frozen, X, Y)
+    extra = [mon for mon in poly.monoms() if mon not in {(2, 0), (0, 2), (0, 4)}]
+    if extra:
+        raise ValueError(f"the envelope density has terms beyond a H'^2 + b H^2 - c H^4: {g}")
+    return poly.coeff_monomial(X**2), poly.coeff_monomial(Y**2), -poly.coeff_monomial(Y**4)
+
+
+def envelope_density(sheet: model.SheetModel | None = None) -> Density:
+    """The engine's order-eps^4 density of a model, as a :class:`Density` (errors are raised, never replaced).
+
+    Examples
+    --------
+    >>> from asymptotics.multiscale import envelope_density
+    >>> envelope_density().as_tuple()
+    (1, 1/4, 1/16)
+    """
+    lo = leading_order(sheet)
+    H = _amplitude(1, 1, "cos")
+    a, b, c = density_coefficients(lo.G1, H)
+    arg = "" if lo.sheet == model.FLUID_HINGED else lo.sheet.name
+    return Density(a, b, c, f"asymptotics.multiscale.leading_order({arg}).G1")
+
+
+def leading_order(sheet: model.SheetModel | None = None) -> LeadingOrder:
+    """G_0, G_1, the amplitude equation and the uniform wrinkle of a model (cached per model).
+
+    The load and the carrier come from the model's neutral curve,
+    P = P_W - eps^2 and k_c (:func:`neutral_curve`): P_W = 2, k_c = 1 for the
+    paper's sheet.
 
     Examples
     --------
@@ -795,7 +914,13 @@ def leading_order() -> LeadingOrder:
     >>> leading_order().wrinkle_energy_per_length
     1/4
     """
-    ex = expand(order=4)
+    return _leading_order(model.FLUID_HINGED if sheet is None else sheet)
+
+
+@cache
+def _leading_order(sheet) -> LeadingOrder:
+    nc = neutral_curve(3, sheet)
+    ex = expand(fold_density(sheet), Ansatz.default(1), 4, load_series(nc["P_W"]), wavenumber_series(nc["k_c"]))
     H = _amplitude(1, 1, "cos")
     el = ex.euler_lagrange(4, [H])[0]
     expr = sp.expand(el.lhs - el.rhs)
@@ -803,6 +928,10 @@ def leading_order() -> LeadingOrder:
     amp = sp.expand(expr / lead)
     x = sp.Symbol("x", real=True)
     sols = tuple(sorted(sp.solve(amp.subs(H, x).doit(), x), key=lambda v: float(v)))
+    positive = [v for v in sols if v.is_positive]
+    if len(positive) != 1:
+        raise ValueError(f"model {sheet.name!r}: the amplitude equation has {len(positive)} positive uniform "
+                         f"solutions {positive}, not one wrinkle (a subcritical or absent wrinkle)")
     return LeadingOrder(
         expansion=ex,
         G0=ex.g[2],
@@ -811,8 +940,12 @@ def leading_order() -> LeadingOrder:
         amplitude_equation=amp,
         euler_lagrange=expr,
         constant_solutions=sols,
-        wrinkle_energy_per_length=sp.nsimplify(ex.g[4].subs(H, sp.sqrt(2)).doit()),
+        wrinkle_energy_per_length=sp.nsimplify(ex.g[4].subs(H, positive[0]).doit()),
         boundary=ex.boundary[4],
+        wrinkle_amplitude=positive[0],
+        P_W=nc["P_W"],
+        k_c=nc["k_c"],
+        sheet=sheet,
     )
 
 
@@ -835,6 +968,80 @@ def hinged_condition(J: int = 3) -> dict:
         hpp = sp.simplify(h.diff(s, 2).doit().subs(s, end))
         out[sign] = {"h": hv, "h''": hpp}
     return {"ends": out, "M": M, "ansatz": ans}
+
+
+def envelope_end_conditions(sheet: model.SheetModel | None = None, J: int = 2) -> dict:
+    """The envelope's end conditions, derived from the model's own end conditions.
+
+    Each end condition of the model (:func:`asymptotics.model.end_conditions`,
+    in phi, phi' and h) is written in h (phi = asin h', phi' = h''/sqrt(1 - h'^2)),
+    the ansatz h = cos(s) sum_j eps^j H_j(eps s) is put in at s = +-L/2 with
+    L = N pi, N = 2 M + 1 odd, and the result is expanded in eps: the
+    lowest non-vanishing order is the envelope's condition there.  For hinged
+    ends h vanishes identically and phi' = 0 gives H_1'(+-eps L/2) = 0, Eq. (bcH);
+    for clamped ends phi = 0 gives H_1(+-eps L/2) = 0.
+
+    Returns
+    -------
+    dict
+        ``{"left": [...], "right": [...]}``: per end, for each model condition,
+        ``{"condition": model expression, "order": eps power, "envelope": expression in
+        H_1(S_end), H_1'(S_end)}`` (``envelope`` None where the condition holds to every
+        order kept); ``"kind"``: ``"neumann"`` (H_1' = 0 at both ends), ``"dirichlet"``
+        (H_1 = 0 at both ends) or ``"mixed"``; ``"S_end"`` the symbols.
+
+    Examples
+    --------
+    >>> from asymptotics.multiscale import envelope_end_conditions
+    >>> envelope_end_conditions()["kind"]
+    'neumann'
+    """
+    sheet = model.FLUID_HINGED if sheet is None else sheet
+    lo = leading_order(sheet)
+    if lo.k_c != 1:
+        raise ValueError(f"model {sheet.name!r}: the envelope's end conditions are derived for a carrier k_c = 1 "
+                         f"(ends at the nodes of cos(s) for L = N pi), got k_c = {lo.k_c}")
+    M = sp.Symbol("M", integer=True, nonnegative=True)
+    sym = model.END_SYMBOLS
+    # the jet of h at an end, with the envelopes' values frozen there: a[j][d] = H_j^(d)(S_end)
+    # (an O(1) value, not to be expanded in eps); d/ds H_j(eps s) = eps H_j'.
+    a = {j: sp.symbols(f"H{j}_0:3", real=True) for j in range(1, J + 1)}
+    X0, X1 = a[1][0], a[1][1]
+    out = {"S_end": {}, "kind": None}
+    kinds = []
+    for side, sign in (("left", -1), ("right", 1)):
+        end = sign * (2 * M + 1) * sp.pi / 2
+        c, sn = sp.cos(end), sp.sin(end)  # 0 and sign (-1)^M
+        h = c * sum(eps**j * a[j][0] for j in a)
+        hp = -sn * sum(eps**j * a[j][0] for j in a) + c * sum(eps ** (j + 1) * a[j][1] for j in a)
+        hpp = (-c * sum(eps**j * a[j][0] for j in a) - 2 * sn * sum(eps ** (j + 1) * a[j][1] for j in a)
+               + c * sum(eps ** (j + 2) * a[j][2] for j in a))
+        out["S_end"][side] = eps * end
+        rows = []
+        for cond in model.end_conditions(sheet, side):
+            if cond.has(sym["Q"]):
+                raise ValueError(f"model {sheet.name!r}, {side} end: the condition {cond} involves Q, which the "
+                                 "multiple-scale ansatz for h does not carry (free ends are not derived)")
+            expr = cond.xreplace({sym["dphi"]: hpp / sp.sqrt(1 - hp**2), sym["phi"]: sp.asin(hp), sym["h"]: h})
+            ser = sp.expand(sp.series(expr, eps, 0, J + 2).removeO())
+            row = {"condition": cond, "order": None, "envelope": None}
+            for p in range(0, J + 2):
+                coef = sp.factor(sp.simplify(ser.coeff(eps, p)))
+                if coef != 0:
+                    row.update(order=p, envelope=coef)
+                    break
+            rows.append(row)
+        out[side] = rows
+        active = [r["envelope"] for r in rows if r["envelope"] is not None]
+        if len(active) != 1:
+            raise ValueError(f"model {sheet.name!r}, {side} end: {len(active)} envelope conditions at leading order, "
+                             f"expected one: {active}")
+        free = active[0].free_symbols & {X0, X1}
+        kinds.append("neumann" if free == {X1} else "dirichlet" if free == {X0} else "mixed")
+        out[side + "_condition"] = active[0]
+    out["kind"] = kinds[0] if kinds[0] == kinds[1] else "mixed"
+    out["symbols"] = {"H": X0, "dH": X1, "M": M}
+    return out
 
 
 # --------------------------------------------------------------------------- next order

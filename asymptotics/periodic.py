@@ -103,9 +103,14 @@ def _derivatives_in_s(phi, order):
     return tuple(out)
 
 
-@lru_cache(maxsize=None)
-def derive() -> PeriodicBranch:
-    """Derive the periodic branch (cached); see the module docstring.
+def derive(sheet: model.SheetModel | None = None) -> PeriodicBranch:
+    """Derive the periodic branch of a model that declares it (cached); see the module docstring.
+
+    The model must declare the family ``"jacobi-periodic"``; the declaration is
+    then proved here: the residual of the model's own Eq. (main-equation)
+    (:func:`asymptotics.model.derive`) on the pendulum solution must reduce to
+    a + b Ptilde with a, b free of the position, so that one Ptilde makes it
+    vanish identically.  A model for which it does not raises ``ValueError``.
 
     Examples
     --------
@@ -114,6 +119,29 @@ def derive() -> PeriodicBranch:
     >>> sp.simplify(derive().Ptilde - (q**2 * (1 - 2 * k**2) + q**-2))
     0
     """
+    sheet = model.FLUID_HINGED if sheet is None else sheet
+    if "jacobi-periodic" not in sheet.families:
+        raise ValueError(f"model {sheet.name!r} declares no exact periodic family (families: "
+                         f"{list(sheet.families) or 'none'})")
+    return _derive(sheet)
+
+
+def _main_residual(sheet, d, sin_phi):
+    """The model's Eq. (main-equation) on phi = pendulum_phi(u): phi^(j) -> d[j-1], reduced."""
+    eq = model.derive(sheet).main_equation
+    s = model.s
+    reps = {model.phi.diff(s, j): d[j - 1] for j in range(4, 0, -1)}
+    for j in range(4, 0, -1):  # highest first: phi' would also hit phi'' otherwise
+        eq = eq.subs(model.phi.diff(s, j), reps[model.phi.diff(s, j)])
+    if eq.has(model.h):
+        raise ValueError(f"model {sheet.name!r}: its main equation involves h, so the pendulum family "
+                         "(phi alone) cannot solve it")
+    eq = eq.subs(sp.sin(model.phi), sin_phi).subs(model.phi, pendulum_phi(u))
+    return _reduce(eq)
+
+
+@lru_cache(maxsize=None)
+def _derive(sheet) -> PeriodicBranch:
     phi = pendulum_phi(u)
     d = _derivatives_in_s(phi, 4)
     sin_phi = _reduce(sp.sin(phi))
@@ -121,14 +149,15 @@ def derive() -> PeriodicBranch:
 
     # Eq. (main-equation) is linear in Ptilde: residual = a + b Ptilde.
     Pt = model.Ptilde
-    residual = _reduce(d[3] + sp.Rational(3, 2) * d[0] ** 2 * d[1] + Pt * d[1] + sin_phi)
+    residual = _main_residual(sheet, d, sin_phi)
     a_b = sp.Poly(sp.expand(residual), Pt)
     if a_b.degree() != 1:
-        raise ArithmeticError(f"residual is not linear in Ptilde: {residual}")
+        raise ValueError(f"model {sheet.name!r}: the residual is not linear in Ptilde: {residual}")
     b, a = a_b.all_coeffs()
     Ptilde = sp.simplify(-a / b)
     if Ptilde.has(u):
-        raise ArithmeticError(f"Ptilde depends on the position: {Ptilde}")
+        raise ValueError(f"model {sheet.name!r}: no Ptilde makes the residual vanish (it would depend on the "
+                         f"position: {Ptilde}); the declared jacobi-periodic family does not hold")
 
     pend = _reduce(d[1] + q**2 * sin_phi)
     energy = _reduce(d[0] ** 2 / 2 + q**2 * one_minus_cos - 2 * k**2 * q**2)

@@ -769,7 +769,7 @@ def _landau():
     from . import fold as FO
     from . import landau as LD
 
-    dens = LD.density_from_engine()[0]
+    dens = LD.envelope_density()
     tau = LD.tau
     co = LD.landau_series(8, dens)
     tauF = sp.Symbol("tau_F", positive=True)
@@ -965,7 +965,7 @@ def _corrections():
         Equation("energy4-printed-ratio", FO.wrinkle_consistency(FO.PAPER_ENERGY4)["ratio"],
                  Tex(r"8g(H_W)/H_W^2\big|_{\rm printed}"), "energy4", "corrected", "asymptotics.fold:wrinkle_consistency",
                  "tests/test_fold.py::test_density_scale_and_amplitude_equation"),
-        Equation("energy4-derived-ratio", FO.wrinkle_consistency(FO.default_density())["ratio"],
+        Equation("energy4-derived-ratio", FO.wrinkle_consistency(FO.envelope_density())["ratio"],
                  Tex(r"8g(H_W)/H_W^2\big|_{\rm derived}"), "energy4", "corrected", "asymptotics.fold:wrinkle_consistency",
                  "tests/test_fold.py::test_density_scale_and_amplitude_equation"),
         "\\paragraph{The critical point to next order.} From $\\tau_F$ of Eq.~\\eqref{wf:tauF-next} and the "

@@ -265,8 +265,9 @@ def test_generated_expressions_rewrite_back_to_the_derivation():
             back = codegen._full_expr(spc).rewrite(K).subs(spc.back)
             assert sp.simplify(back - spc.origin) == 0, (fname, spc.name, spc.expr, spc.origin)
             checked.append(spc.name)
-    assert {"fold_P_of_m", "fold_delta_of_m", "periodic_delta_over_L_of_k", "periodic_two_minus_P_commensurate_of_k",
-            "landau_energy_of_m"} <= set(checked)
+    # landau_energy_of_m is written in K, w, q (and its series): test_landau_closed_form_rewrites_back
+    assert {"fold_P_of_m", "fold_delta_of_m", "periodic_delta_over_L_of_k",
+            "periodic_two_minus_P_commensurate_of_k"} <= set(checked)
 
 
 def test_cheap_form_keeps_the_complement_and_the_value():
@@ -327,3 +328,39 @@ def test_fold_newton_derivative_series_is_the_derived_one():
     d = sp.diff(fold.weak_series(4)["Delta"], fold.m)
     want = [d.coeff(fold.m, j) if j else d.subs(fold.m, 0) for j in range(4)]
     assert [sp.Rational(x).limit_denominator(10**6) for x in rewrites.FOLD_DPRIME_SERIES] == want
+
+
+def test_landau_split_series_equals_the_derived_series():
+    # codegen.landau_split_series (hypergeometric series of K, E, rational arithmetic) against
+    # landau.landau_series (sympy.series of the closed form), term by term through m^8
+    from asymptotics import landau
+
+    a, b = codegen.landau_split_series(8)
+    slow = landau.landau_series(8, codegen._landau_density())
+    for j in range(9):
+        assert sp.expand(slow[j] - (sp.pi**2 * a[j] - landau.tau**2 * b[j])) == 0, j
+    assert all(x > 0 for x in a[2:] + b[2:])
+
+
+def test_landau_series_tail_bound_is_below_eps():
+    # the generated switch: the series' truncation error at m = LANDAU_SWITCH_M is below eps/4 relative to
+    # each part, and the bound is right: the neglected tail, summed to m^60 exactly, is below it
+    bound = codegen.landau_series_tail_bound(codegen.LANDAU_SERIES_ORDER, codegen.LANDAU_SWITCH_M)
+    assert bound < 2.0**-54
+    N, x = codegen.LANDAU_SERIES_ORDER, sp.Rational(1, 64)
+    a, b = codegen.landau_split_series(60)
+    for c in (a, b):
+        tail = sum(c[j] * x**j for j in range(N + 1, 61)) / sum(c[j] * x**j for j in range(2, 61))
+        assert float(tail) <= bound, (float(tail), bound)
+    assert codegen.LANDAU_SWITCH_M == 1 / 64
+
+
+def test_landau_closed_form_rewrites_back():
+    # the K, w, q form of the generated Delta G equals the derived one (landau_closed_form raises otherwise),
+    # and a wrong form is caught
+    from asymptotics import landau
+
+    dG0 = landau.landau_energy(codegen._landau_density()).subs(landau.m, codegen.m).subs(landau.tau, codegen.tau)
+    codegen.landau_closed_form(dG0)
+    with pytest.raises(ArithmeticError):
+        codegen.landau_closed_form(dG0 + codegen.m**3)

@@ -169,7 +169,8 @@ def test_dispatch_delta_over_L(lks, lt):
 @example([math.log10(1 / 9)], -12.0)
 @example([-4.0], -9.0)
 def test_dispatch_P_of_delta(lts, lt):
-    t = np.array([10.0**x for x in lts])
+    # 10**log10(1/9) rounds one ulp above 1/9, the edge of the domain: clipped to it
+    t = np.array([min(10.0**x, 1 / 9) for x in lts])
     rtol = 10.0**lt
     c = dispatch("periodic P(Delta/L)", {"delta": t}, rtol)
     assert c.error_estimate <= rtol
@@ -225,6 +226,11 @@ def test_dispatch_landau(par, ltau, lt):
     _assert_within(c.values, [_cert(_ref_landau, v, tau, kind == "m1") for v in x], rtol, c.method, x)
 
 
+def _odd_length(lr):
+    """L = N pi with N odd and L/lambda ~ 10^lr: the sheets the fold P(Delta) quantity takes."""
+    return (2 * max(1, round(10.0**lr)) + 1) * math.pi
+
+
 def _fold_deltas(kind, us, L):
     DF = 4 * math.pi**2 / L
     if kind == "near":  # Delta - Delta_F = Delta_F 10^u: t = 4 10^u
@@ -250,7 +256,7 @@ fold_delta_param = st.one_of(
 @example(par=("far", [0.0, 0.1875]), lr=3.0, lt=-6.0)  # Delta_F itself, float64 forced by the other point
 def test_dispatch_fold_P_of_delta(par, lr, lt):
     kind, us = par
-    L = 2 * math.pi * 10.0**lr
+    L = _odd_length(lr)
     D = _fold_deltas(kind, us, L)
     rtol = 10.0**lt
     c = dispatch("fold P(Delta)", {"Delta": D, "L": L}, rtol)
@@ -261,7 +267,7 @@ def test_dispatch_fold_P_of_delta(par, lr, lt):
 @pytest.mark.parametrize("lr", [math.log10(2), 2.0, 4.0])
 def test_dispatch_fold_P_at_delta_F(lr):
     # Delta = the float Delta_F itself, the lower edge of the domain (t = 0 up to its rounding)
-    L = 2 * math.pi * 10.0**lr
+    L = _odd_length(lr)
     for D in (np.array([4 * np.pi**2 / L]), np.array([4 * np.pi**2 / L, L / 2])):  # alone: series; with L/2: not
         for rtol in (1e-6, 1e-13, 1e-20):
             c = dispatch("fold P(Delta)", {"Delta": D, "L": L}, rtol)
@@ -279,7 +285,7 @@ def test_dispatch_mpmath_digits(rtol, method, dps):
         (q, {"m": np.array([1e-6, 0.15]), "tau": 7.0}, lambda x: cert(_ref_landau, x, 7.0, False)),
         (q, {"m1": np.array([1e-12]), "tau": 2.0}, lambda x: cert(_ref_landau, x, 2.0, True)),
     ]
-    L = 2 * math.pi * 30
+    L = 61 * math.pi  # L/lambda = 30.5
     D = np.array([4 * math.pi**2 / L * (1 + 1e-9), 5.65, 150.0])  # near Delta_F, P ~ 5e-3, m1 ~ 1e-1500
     cases.append(("fold P(Delta)", {"Delta": D, "L": L}, lambda x: cert(_ref_fold_P_of_delta, x, L)))
     for q, dom, ref in cases:
@@ -353,7 +359,7 @@ def test_cheap_methods_are_chosen_for_landau():
 
 
 def test_cheap_methods_are_chosen_for_fold_P_of_delta():
-    q, L = "fold P(Delta)", 50.0
+    q, L = "fold P(Delta)", 15 * math.pi  # L/lambda = 7.5
     DF = 4 * math.pi**2 / L
     near = DF * (1 + 1e-4)  # t = 4e-4
     assert dispatch(q, {"Delta": [near], "L": L}, 1e-6).method == "series t^1"
@@ -361,7 +367,7 @@ def test_cheap_methods_are_chosen_for_fold_P_of_delta():
     assert dispatch(q, {"Delta": [near, 20.0], "L": L}, 1e-12).method == "generated float64"
     assert dispatch(q, {"Delta": [20.0], "L": L}, 1e-3).method == "generated float64"  # t > 0.05: no series
     assert dispatch(q, {"Delta": [20.0], "L": L}, 1e-16).method == "mpmath 20 digits"
-    c = dispatch(q, {"Delta": [49.0], "L": 2 * math.pi * 1e4}, 1e-25)  # Delta L/16 ~ 2e4
+    c = dispatch(q, {"Delta": [49.0], "L": 20001 * math.pi}, 1e-25)  # Delta L/16 ~ 2e5
     assert c.method == "mpmath 30 digits" and c.values.dtype == object
 
 
@@ -399,15 +405,53 @@ def test_bad_landau_request(domain, match):
 
 
 @pytest.mark.parametrize("domain, match", [
-    ({"Delta": [4 * math.pi**2 / 20.0 * (1 - 1e-12)], "L": 20.0}, r"Delta must lie in \[Delta_F, L\)"),
-    ({"Delta": [1.0, 20.0], "L": 20.0}, r"Delta must lie in \[Delta_F, L\)"),
-    ({"Delta": [3.0], "L": 5.0}, r"Delta must lie in \[Delta_F, L\)"),  # L < 2 pi: no fold branch
-    ({"Delta": [float("inf")], "L": 20.0}, r"Delta must be finite"),
+    ({"Delta": [4 * math.pi / 7 * (1 - 1e-12)], "L": 7 * math.pi}, r"Delta must lie in \[Delta_F, L\)"),
+    ({"Delta": [1.0, 20.0], "L": 7 * math.pi}, r"Delta must lie in \[Delta_F, L\)"),
+    ({"Delta": [3.0], "L": math.pi}, r"Delta must lie in \[Delta_F, L\)"),  # L < 2 pi: no fold branch
+    ({"Delta": [float("inf")], "L": 7 * math.pi}, r"Delta must be finite"),
     ({"Delta": [3.0], "L": -1.0}, r"L must lie in \(0.0, inf\)"),
+    # the multiple-scale fold holds on L = N pi with N odd only
+    ({"Delta": [5.0], "L": 20.0}, r"L must be N pi with N odd .* got L = 20.0 \(L/pi = 6.366"),
+    ({"Delta": [5.0], "L": 8 * math.pi}, r"L must be N pi with N odd .* \(L/pi = 8.0\)"),
 ])
 def test_bad_fold_P_of_delta_request(domain, match):
     with pytest.raises(ValueError, match=match):
         dispatch("fold P(Delta)", domain, 1e-6)
+
+
+@pytest.mark.parametrize("quantity, domain, match", [
+    # outside the documented domains: the message names the key and the range
+    ("periodic P(Delta/L)", {"delta": [0.5]}, r"^delta must lie in \[0.0, 0.1111111111111111\], got 0.5$"),
+    ("periodic P(Delta/L)", {"delta": [-1e-3]}, r"^delta must lie in \[0.0, 0.111"),
+    ("periodic P(Delta/L)", {"delta": [0.05], "L": 10.0}, r"^L must be commensurate.* got L = 10.0 "),
+    ("periodic Delta/L(k)", {"k": [-0.1]}, r"^k must lie in \[0.0, 1.0\), got -0.1$"),
+    ("periodic Delta/L(k)", {"k": ["0.3"]}, r"^k must be a real number in \[0.0, 1.0\), got \['0.3'\]$"),
+    ("periodic Delta/L(k)", {"k": True}, r"^k must be a real number in \[0.0, 1.0\), got True$"),
+    ("fold P(m)", {"m": [-0.1], "L": 10.0}, r"^m must lie in \[0.0, 1.0\), got -0.1$"),
+    ("fold P(m)", {"m": [0.1], "L": float("nan")}, r"^L must be finite and lie in \(0.0, inf\), got nan$"),
+    ("fold Delta(m)", {"m1": [0.0], "L": 10.0}, r"^m1 must lie in \(0.0, 1.0\], got 0.0$"),
+    # keys: an unknown one, a missing one, both of m and m1, each naming the valid keys
+    ("fold P(m)", {"x": [0.1], "L": 10.0}, r"domain key 'x' is not taken by 'fold P\(m\)': its keys are \['L', 'm', 'm1'\]"),
+    ("periodic P(Delta/L)", {"Delta": [0.1]}, r"domain key 'Delta' .* its keys are \['delta', 'L'\]"),
+    ("fold P(Delta)", {"Delta": [5.0]}, r"must hold 'Delta' and 'L', got keys \['Delta'\]"),
+    ("fold P(m)", {"m": [0.1], "m1": [0.9], "L": 10.0}, r"one of \['m', 'm1'\]"),
+])
+def test_domain_errors_name_the_key_and_range(quantity, domain, match):
+    with pytest.raises(ValueError, match=match):
+        dispatch(quantity, domain, 1e-6)
+
+
+@pytest.mark.parametrize("rtol", [True, "1e-6", None])
+def test_rtol_must_be_a_number(rtol):
+    with pytest.raises(ValueError, match="rtol must be a finite number > 0"):
+        dispatch("fold P(m)", {"m": [0.1], "L": 10.0}, rtol)
+
+
+def test_periodic_load_at_a_given_commensurate_length():
+    # the commensurate load does not depend on N (Eq. p-period-final); against the mpmath reference at 7 pi
+    for L in (3 * math.pi, 21 * math.pi, 101 * math.pi):
+        c = dispatch("periodic P(Delta/L)", {"delta": [1e-3, 0.05], "L": L}, 1e-13)
+        _assert_within(c.values, [_cert(_ref_P_of_t, x) for x in (1e-3, 0.05)], 1e-13, c.method, [1e-3, 0.05])
 
 
 @pytest.mark.parametrize("quantity, domain", [

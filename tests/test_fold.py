@@ -80,7 +80,7 @@ def branch():
 
 # --------------------------------------------------------------------------- the density
 def test_density_scale_and_amplitude_equation():
-    d = F.default_density()
+    d = F.envelope_density()
     assert (d.a, d.b, d.c) == (1, sp.Rational(1, 4), sp.Rational(1, 16))
     assert F.wrinkle_consistency(d)["ratio"] == 1
     assert F.wrinkle_consistency(F.PAPER_ENERGY4)["ratio"] == sp.Rational(1, 2)

@@ -9,7 +9,10 @@ cn(q s + eps K) (Eq. profile-period), and on the fold branch P = 2 - 16
 dn(2 s K/L) (Eqs. pressure-fold, Deltafold, localization-length,
 localized-profile); the inversions by ``findroot`` on those formulas; the
 Landau energy Delta G = 32 tau (G - tau/4) by quadrature of the envelope
-energy of Eq. (H1star) over one period (Eq. Landau).  Each reference
+energy of Eq. (H1star) over one period (Eq. Landau), and for m down to 1e-150
+and m1 down to 1e-300 by its hypergeometric form (``r_landau_hyp``, checked
+against the quadrature), compared relative to the size |A| + tau^2 |B| of
+its two parts (Delta G = A - tau^2 B vanishes at tau = tau_F(m)).  Each reference
 certifies itself: it is computed at two precisions (``DPS`` and ``DPS +
 20`` digits, :func:`verify.references.certify.certified`) and the test fails
 if fewer digits agree than the comparison needs.
@@ -528,17 +531,98 @@ def kappa_landau(mv, tauv, value):
         return float(s_abs / abs(value))
 
 
+def r_landau_hyp(m=None, tau=1.0, m1=None):
+    """Delta G = 8 m^2/(2 - m)^2 [4 pi (2 - m) K F - tau^2 (1 - pi F/(4 K))], F = 2F1(1/2, 3/2; 3; m).
+
+    From Delta G in K, E (:func:`asymptotics.landau.landau_energy`) with
+    ``(2 - m) E - 2 m1 K = (3 pi/16) m^2 F`` (the series of
+    ``int_0^{pi/2} 3 m^2 sin^2 cos^2/Delta``, DLMF 15.2.1 term by term); no
+    cancellation at small m, so it reaches m = 1e-150 at 30 digits.  Checked
+    against the quadrature :func:`r_landau` (``test_landau_hypergeometric_reference``).
+    Returns the two parts ``(A, tau^2 B)`` with Delta G = A - tau^2 B.
+    """
+    with mpmath.extradps(_fold_prec(m1)):
+        mm, tau = _fold_m(m, m1), _mpf(tau)
+        Kv, F = mpmath.ellipk(mm), mpmath.hyp2f1(0.5, 1.5, 3, mm)
+        pre = 8 * mm**2 / (2 - mm) ** 2
+        A, B = pre * 4 * mpmath.pi * (2 - mm) * Kv * F, pre * tau**2 * (1 - mpmath.pi * F / (4 * Kv))
+    return +A, +B
+
+
+def cert_landau_hyp(m=None, tau=1.0, m1=None, digits=22):
+    """The two parts of :func:`r_landau_hyp`, each certified at ``DPS`` and ``DPS + 20`` digits."""
+    return tuple(cert(lambda i=i: r_landau_hyp(m, tau, m1)[i], digits=digits) for i in (0, 1))
+
+
+def _check_landau(inputs, got, A, B):
+    """|got - (A - B)| <= rtol (|A| + |B|): the generated Delta G against its reference parts."""
+    rtol, _ = tol("Delta G", "landau-scale", "generated")
+    with mpmath.workdps(DPS):
+        want, scale = A - B, abs(A) + abs(B)
+        err = abs(_mpf(float(got)) - want)
+    assert err <= rtol * scale, (f"{inputs}: got {float(got)!r}, wanted {mpmath.nstr(want, 20)}, "
+                                 f"error {float(err / scale) / EPS:.2f} eps of |A| + tau^2|B| > {rtol / EPS:.0f} eps")
+
+
 @settings(max_examples=8)
 @given(st.floats(-4.0, math.log10(0.999)), st.floats(0.0, math.log10(30.0)))
 @example(math.log10(0.999), math.log10(math.sqrt(8) * math.pi))  # tau = tau_F
 @example(-4.0, 1.0)
 def test_landau_energy_exact(lm, ltau):
-    # quadrature at 25 and 35 digits: the reference's own cancellation G - tau/4 costs up to 12 digits here
+    # quadrature at 25 and 35 digits: the reference's own cancellation G - tau/4 costs up to 12 digits here;
+    # Delta G is A - tau^2 B exactly (a polynomial in tau^2), so the two parts come from tau and 2 tau
     mv, tauv = 10.0**lm, 10.0**ltau
-    want = cert(r_landau, mv, tauv, dps=25, extra=10, digits=10)
-    kappa = kappa_landau(mv, tauv, want)
-    rtol, atol = tol("Delta G", "landau", "generated")
-    _check({"m": mv, "tau": tauv, "kappa": kappa}, LIM.landau_energy_of_m(mv, tauv), want, rtol * kappa, atol)
+    g1 = cert(r_landau, mv, tauv, dps=25, extra=10, digits=10)
+    g2 = cert(r_landau, mv, 2 * tauv, dps=25, extra=10, digits=10)
+    B = (g1 - g2) / 3
+    _check_landau({"m": mv, "tau": tauv}, LIM.landau_energy_of_m(mv, tauv), g1 + B, B)
+
+
+def test_landau_hypergeometric_reference():
+    # the hypergeometric reference equals the quadrature of the envelope energy (two independent routes)
+    for mv, tauv in ((0.3, 2.0), (0.01, 9.0), (0.9, 20.0), (1e-3, 1.0)):
+        A, B = cert_landau_hyp(mv, tauv, digits=25)
+        q = cert(r_landau, mv, tauv, dps=30, digits=20)
+        with mpmath.workdps(DPS):
+            assert abs(q - (A - B)) <= mpmath.mpf(10) ** -19 * (abs(A) + abs(B)), (mv, tauv, q, A - B)
+
+
+_SWITCH_M = 1 / 64  # asymptotics.codegen.LANDAU_SWITCH_M: the series below, the closed form from there
+_NEAR_ONE = 1e-2  # asymptotics.kernels.LANDAU_W_NEAR_ONE: the E/K form of w below this m1
+
+
+@given(st.floats(-150.0, math.log10(0.5)), st.floats(-1.0, math.log10(30.0)))
+@example(-150.0, 1.0)  # Delta G ~ 1e-300: the smallest m whose Delta G is a normal float
+@example(math.log10(np.nextafter(_SWITCH_M, 0)), 1.0)  # the last point of the series
+@example(math.log10(_SWITCH_M), 1.0)  # the first of the closed form
+@example(math.log10(_SWITCH_M), math.log10(math.sqrt(8.5) * math.pi))  # near the zero in tau
+@example(-2.5, math.log10(30.0))
+def test_landau_energy_small_m(lm, ltau):
+    mv, tauv = 10.0**lm, 10.0**ltau
+    A, B = cert_landau_hyp(mv, tauv)
+    _check_landau({"m": mv, "tau": tauv}, LIM.landau_energy_of_m(mv, tauv), A, B)
+
+
+@given(st.floats(-300.0, math.log10(0.5)), st.floats(-1.0, math.log10(30.0)))
+@example(-300.0, 30.0)
+@example(math.log10(np.nextafter(_NEAR_ONE, 0)), 1.0)  # the E/K form of w
+@example(math.log10(_NEAR_ONE), 1.0)  # the AGM tail
+@example(-15.0, math.log10(math.sqrt(8) * math.pi))
+def test_landau_energy_near_one(lm1, ltau):
+    m1, tauv = 10.0**lm1, 10.0**ltau
+    A, B = cert_landau_hyp(None, tauv, m1)
+    _check_landau({"m1": m1, "tau": tauv}, LIM.landau_energy_of_m(None, tauv, m1=m1), A, B)
+
+
+def test_landau_energy_array_mixing_the_forms():
+    # one array through the series, the AGM form and the E/K form equals its elements alone (shape kept)
+    m1 = np.array([[1 - 1e-3, 1 - 0.5 / 64], [0.5, 1e-9]])
+    tau = np.array([2.0, 11.0])
+    got = LIM.landau_energy_of_m(None, tau, m1=m1)
+    assert got.shape == (2, 2)
+    for i in range(2):
+        for j in range(2):
+            assert got[i, j] == LIM.landau_energy_of_m(None, tau[j], m1=m1[i, j])
 
 
 @settings(max_examples=8)

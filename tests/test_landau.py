@@ -184,7 +184,7 @@ def test_landau_stationary_on_bcm_exact_and_numeric():
 
 # --- Eq. (bcm), the threshold and the order parameter ---------------------------------------
 def test_tau_F_and_monotonicity_certificate():
-    assert sp.simplify(LD.tau_F - 2 * sp.sqrt(2) * sp.pi) == 0
+    assert sp.simplify(LD.tau_critical() - 2 * sp.sqrt(2) * sp.pi) == 0
     mono = LD.bcm_monotonicity()
     assert mono["D_at_0"] == 0
     assert sp.simplify(mono["D_prime"] - sp.Rational(3, 2) * (K(m) - E(m))) == 0
@@ -249,11 +249,9 @@ def test_critical_values_and_slopes():
         assert abs(got - ref) <= RTOL_30 * ref
 
 
-def test_density_from_engine_has_the_expected_form():
-    got = LD.density_from_engine()
-    if got is None:
-        pytest.fail("asymptotics.multiscale must provide the G_1 density")
-    assert got[0] == DENS
+def test_envelope_density_has_the_expected_form():
+    # DENS = (1, 1/4, 1/16): the engine's g_4, checked against quadrature in tests/test_multiscale.py
+    assert LD.envelope_density() == DENS
 
 
 # --- the claims (run when verify/claims/__init__.py imports sec_transition) ------------------

@@ -336,3 +336,141 @@ def test_tolerance_below_the_cheap_model_needs_numerics():
     s = validate(dict(_GOOD, tolerance=1e-6, numerics=False))
     with pytest.raises(ValueError, match="set numerics = true"):
         run(s)
+
+
+# --------------------------------------------------------------------------- figures fit for a talk
+_ALL = ["fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10"]
+# names of the toolkit's internals that belong in the caption and the CSV, never in the picture
+_INTERNAL = ("verify.", "asymptotics.", "_data", "Numerics:", "collocation (", "nodes,", "dispatch")
+
+
+def _drawn(name, tmp_path_factory):
+    """The scene's matplotlib figure (kept open for the tests of this section), and its result."""
+    res = _quick(name, tmp_path_factory)[0]
+    key = ("fig", name)
+    if key not in _QUICK:
+        from verify.scenes.render import draw
+
+        _QUICK[key] = draw(res)
+    return _QUICK[key], res
+
+
+def _texts(fig):
+    import matplotlib.text
+
+    return [t.get_text() for t in fig.findobj(matplotlib.text.Text) if t.get_text()]
+
+
+@pytest.mark.parametrize("name", _ALL)
+def test_caption_and_csv_carry_the_provenance(name, tmp_path_factory):
+    from verify.scenes.render import caption_path
+
+    res, png, csv, parsed = _quick(name, tmp_path_factory)
+    cap = caption_path(png)
+    assert cap.is_file() and cap.name == f"{name}.caption.md"
+    text = cap.read_text()
+    for section in ("## Curves", "## Provenance"):
+        assert section in text, section
+    assert f"scene `{name}`" in text and f"tolerance {res.scene.tolerance:g}" in text
+    # every curve with its model and error, every note (the old footnotes) in the caption and in the CSV
+    for c in res.curves:
+        assert f"| {c.id} |" in text, c.id
+    from verify.scenes.render import cite_numbers
+
+    for n in res.notes:
+        assert cite_numbers(" ".join(n.split())) in text, n[:60]
+    assert parsed["header"]["caption"] == f"{name}.caption.md"
+    assert [" ".join(n.split()) for n in res.notes] == parsed["notes"]
+    assert "equation numbers" in parsed["header"]
+
+
+@pytest.mark.parametrize("name", _ALL)
+def test_figure_has_no_footnotes(name, tmp_path_factory):
+    fig, res = _drawn(name, tmp_path_factory)
+    texts = _texts(fig)
+    for t in texts:
+        assert not any(word in t for word in _INTERNAL), (name, t)
+    for n in res.notes:  # the notes are in the caption only
+        assert not any(n[:40] in t for t in texts), (name, n[:40])
+
+
+@pytest.mark.parametrize("name", _ALL)
+def test_legends_and_titles_cite_equation_numbers(name, tmp_path_factory, paper_path):
+    from verify.paper_index import equation_numbers
+
+    nums = equation_numbers(paper_path)
+    fig, res = _drawn(name, tmp_path_factory)
+    texts = _texts(fig)
+    for t in texts:
+        for lab in nums:
+            assert f"({lab})" not in t, (name, lab, t)
+    # every figure says its symbols in mathtext, and a legend exists where the panel asks for one
+    assert any("$" in t for t in texts), name
+    for ax, p in zip(fig.axes, res.panels):
+        if p.legend and any(c.label and not c.style.get("nolegend") for c in res.curves if c.panel == p.key):
+            assert ax.get_legend() is not None, (name, p.key)
+
+
+@pytest.mark.parametrize("name", _ALL)
+def test_axes_hold_their_curves(name, tmp_path_factory):
+    fig, res = _drawn(name, tmp_path_factory)
+    assert len(fig.axes) == len(res.panels)
+    for ax, p in zip(fig.axes, res.panels):
+        xlo, xhi = sorted(ax.get_xlim())
+        ylo, yhi = sorted(ax.get_ylim())
+        for c in (c for c in res.curves if c.panel == p.key):
+            x, y = np.asarray(c.x, dtype=float), np.asarray(c.y, dtype=float) + c.offset
+            ok = np.isfinite(x) & np.isfinite(y) & ((y > 0) if p.logy else True)
+            assert np.all((x[ok] >= xlo) & (x[ok] <= xhi)), (name, c.id, "x", (xlo, xhi), x[ok].min(), x[ok].max())
+            assert np.all((y[ok] >= ylo) & (y[ok] <= yhi)), (name, c.id, "y", (ylo, yhi), y[ok].min(), y[ok].max())
+        # the legend sits outside the axes (below them): it hides no curve
+        leg = ax.get_legend()
+        if leg is not None:
+            fig.canvas.draw()
+            lb, ab = leg.get_window_extent(), ax.get_window_extent()
+            assert lb.y1 <= ab.y0 + 1, (name, p.key)
+
+
+def test_fig04_centre_and_edge_folds_told_apart_and_the_half_fold_law(tmp_path_factory):
+    """The lopsided fold against the half-fold law, from the infinite sheet's exact fold in mpmath.
+
+    Diamant & Witten's fold of an infinite sheet has Delta = 8 q and P = 2 - 4 q^2 (here solved for q at 30
+    digits, a route apart from the scene's arithmetic); half of a fold of displacement 2 Delta carries Delta.
+    """
+    res = _quick("fig04", tmp_path_factory)[0]
+    rt, _ = tol("fold", "half-fold law", "bvp")
+    lop = res.curve("corrected_lopsided_plus")
+    sel = lop.x >= 0.1
+    assert sel.sum() >= 3
+    with mpmath.workdps(30):
+        want = []
+        for dl in lop.x[sel]:
+            q = mpmath.findroot(lambda q: 8 * q - 2 * mpmath.mpf(float(dl)) * 2 * mpmath.pi, 0.1)
+            want.append(float(2 - 4 * q**2))
+    want = np.array(want)
+    assert np.all(np.abs(lop.y[sel] - want) <= rt * np.abs(want)), report_bad({"Delta/lambda": lop.x[sel]}, lop.y[sel],
+                                                                              want, rt, 0.0)
+    # the centre and the edge folds are drawn with different markers on alternate points
+    cen, edg = res.curve("corrected_fold_centre"), res.curve("corrected_fold_edges")
+    assert cen.style.get("marker") and edg.style.get("marker") and cen.style["marker"] != edg.style["marker"]
+    assert cen.style.get("markevery") != edg.style.get("markevery")
+    assert any("half fold" in c.label for c in res.curves if c.panel == "corrected")
+    assert any("2 - Delta^2/4" in n for n in res.notes)
+
+
+def test_fig06_one_legend_scheme_and_the_coinciding_wrinkles(tmp_path_factory):
+    fig, res = _drawn("fig06", tmp_path_factory)
+    for ax in fig.axes:
+        labels = [t.get_text() for t in ax.get_legend().get_texts()]
+        # colour entries name the length; the style entries name what is drawn, each once
+        assert len(labels) == len(set(labels)), labels
+        assert any(r"$L/\lambda$ = " in t for t in labels)
+        assert sum(t.startswith("wrinkles") for t in labels) == 1, labels
+    note = next(n for n in res.notes if n.startswith("Panel (a)"))
+    assert "coincide" in note and "spread" in note
+    # the wrinkles' P depends on Delta/L alone for L = N pi (Eq. (p-period-final) with n = N): the curves agree
+    per = [c for c in res.curves if c.id.startswith("P_periodic_")]
+    assert len(per) >= 2
+    rt, at = tol("default", "default", "float64")
+    for c in per[1:]:
+        assert np.allclose(c.y, per[0].y, rtol=4 * rt, atol=at), c.id

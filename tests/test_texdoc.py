@@ -301,7 +301,7 @@ def test_envelope_modes_match_the_stability_claim():
     # Delta at the odd threshold over Delta_F, with Delta_F = tau_F^2/(2L) of Eq. (Deltacc) and tau_F of Eq. (bcm)
     from asymptotics import landau as LD
 
-    assert sp.simplify(env["ratio"] - (taus[1] / LD.tau_F) ** 2) == 0
+    assert sp.simplify(env["ratio"] - (taus[1] / LD.tau_critical()) ** 2) == 0
     assert env["ratio"] < 1
 
 

@@ -148,3 +148,69 @@ def test_bad_input_names_the_parameter(call, name):
 
 def test_commensurate_accepts_N_pi():
     assert abs(float(W.load_commensurate(0.1, 7 * math.pi)) - float(W.load(0.1, 7 * math.pi, 7))) <= 4e-16 * 2
+
+
+# --------------------------------------------------------------------------- periodic_state: arrays, validation, the mode rule
+def test_periodic_state_broadcasts_and_keeps_the_shape():
+    L = 7 * math.pi
+    D = np.array([[1e-3, 0.1, 2.0], [3.0, 4.0, 5.0]])
+    s = W.periodic_state(D, L)
+    for name in ("k", "P", "amplitude", "Delta", "energy", "n", "q"):
+        assert np.shape(getattr(s, name)) == D.shape, name
+    assert not s.mode_changes
+    rtol, _ = tol("P", "periodic")
+    for idx in np.ndindex(D.shape):
+        one = W.periodic_state(float(D[idx]), L)
+        assert type(one.P) is float and type(one.n) is int
+        assert abs(s.P[idx] - one.P) <= 4 * rtol * abs(one.P)
+        # the load of the same (k, L, n) by the scalar function (Eq. p-periodic)
+        assert abs(one.P - float(W.load(one.k, L, one.n))) <= 4 * rtol * abs(one.P)
+    lst = W.periodic_state([0.1, 0.2], [7 * math.pi, 7.6 * math.pi])  # lists too; L/pi = 7.6 > sqrt(56): n = 8
+    assert lst.n.tolist() == [7, 8] and lst.mode_changes
+
+
+def test_periodic_state_default_mode_is_the_primary_one():
+    # L/lambda = 10.5, Delta/L = 0.05: the branch born at onset has n = 21; the mode of least P there is 20
+    L = 21 * math.pi
+    s = W.periodic_state(0.05 * L, L)
+    assert s.n == 21 == W.primary_mode(L)
+    assert W.optimal_mode(s.k, L) == 20
+    # P of n = 21 against mpmath's K at 40 digits (the closed form of Eq. p-periodic)
+    want = float(_load_ref(s.k, L, 21))
+    rtol, atol = tol("P", "periodic")
+    assert abs(s.P - want) <= rtol * abs(want) + atol, report_bad({"n": 21}, s.P, want, rtol, atol)
+
+
+@pytest.mark.parametrize("Delta, L, pattern", [
+    ("0.3", 10.0, r"^Delta must be a real number in \[0.0, inf\), got '0.3'$"),
+    (True, 10.0, r"^Delta must be a real number in \[0.0, inf\), got True$"),
+    (float("nan"), 10.0, r"^Delta must be finite"),
+    (0.999999 * 10.0, "10", r"^L must be a real number"),
+    (10.0, 10.0, r"^Delta must lie in \[0, L\), got Delta = 10.0 with L = 10.0$"),
+    ([1.0, 12.0], 10.0, r"^Delta must lie in \[0, L\), got Delta = 12.0 with L = 10.0$"),
+    (np.float64(11.0), np.float64(10.0), r"^Delta must lie in \[0, L\), got Delta = 11.0 with L = 10.0$"),
+    ([1.0, 2.0, 3.0], [10.0, 20.0], r"^Delta and L must broadcast together"),
+])
+def test_periodic_state_bad_input(Delta, L, pattern):
+    with pytest.raises(ValueError, match=pattern):
+        W.periodic_state(Delta, L)
+
+
+def test_periodic_state_flags_self_contact():
+    # at Delta = 0.999999 L (k = 0.90891, E/K -> 1/2) the state of the primary mode n = 21 passes through
+    # itself; the former default (the mode of least P at this k) was n = 1 there, with P = -131.7
+    L = 21 * math.pi
+    s = W.periodic_state(0.999999 * L, L)
+    assert s.self_contact is True and s.n == 21
+    assert W.optimal_mode(s.k, L) == 1 and float(W.load(s.k, L, 1)) < -100
+    assert W.periodic_state(0.5 * L, L).self_contact is False
+
+
+def test_energy_derivative_is_the_load():
+    # P = dE/dDelta (P is the multiplier of the constraint): a centred difference of the closed-form energy,
+    # error (h^2/6) |d^3E/dDelta^3| ~ 1e-12 at h = 1e-4 plus rounding eps E/h ~ 1e-11
+    for L, D in ((7 * math.pi, 0.5), (17.3, 3.0), (21 * math.pi, 20.0)):
+        h = 1e-4
+        e = [W.periodic_state(D + j * h, L).energy for j in (-1, 1)]
+        P = W.periodic_state(D, L).P
+        assert abs((e[1] - e[0]) / (2 * h) - P) <= 1e-9, (L, D)

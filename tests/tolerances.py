@@ -84,10 +84,32 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     # forward quantities (times 1 + kappa where stated) and the two inversions.
     ("forward", "any", "mp30"): (1e-28, 0.0, "30-digit evaluation, 2 digits margin; measured 3.1e-31"),
     ("k(Delta)", "periodic", "mp30"): (1e-28, 0.0, "Newton to 2^-(prec+10); measured 1.3e-31"),
+    # Fig. 4's lopsided fold (full problem, L/lambda = 10.5) against the half-fold law P = 2 - Delta^2/4 for
+    # Delta/lambda >= 0.1: measured 1.4e-7 (quick scene, 348 nodes); what is left is the far tail of the fold,
+    # ~exp(-L/xi), and the collocation's grid error.
+    ("fold", "half-fold law", "bvp"): (1e-6, 0.0, "measured 1.4e-7 (quick scene)"),
     ("fold m(Delta)", "fold", "mp30"): (1e-28, 0.0, "times (1 + kappa); measured 1.4e-31 (1 + kappa)"),
     # The exact Landau energy in float64 (limits_f64.landau_energy_of_m) against quadrature of the
     # envelope energy: bound rtol * kappa, kappa = sum|terms|/|Delta G| of the formula (10.3/m at small m, tau = 5).
     ("Delta G", "landau", "generated"): (4 * EPS, 0.0, "times kappa; measured 0.67 eps kappa"),
+    # The generated Delta G = m^2 (pi^2 a - tau^2 b) by itself (series below m = 1/64, the positive-term
+    # K, w, q form above): relative to the scale |A| + tau^2 |B| of its two parts (A - tau^2 B vanishes at
+    # tau = tau_F(m), an intrinsic zero: the rounding of tau^2 alone costs eps tau^2 |B| there).  Measured
+    # worst 4.4 eps over 3000 log-uniform points, m from 1e-12 to m1 = 1e-300, against 40-digit mpmath.
+    ("Delta G", "landau-scale", "generated"): (8 * EPS, 0.0, "relative to |A| + tau^2|B|; measured 4.4 eps"),
+    # --- verify.Sheet (the API in lambda units) ---
+    # The periodic energy in closed form (asymptotics.wrinkle.energy) against mpmath quadrature of
+    # (1/2) int (phi'^2 + h^2 cos phi) at 20/35 digits: measured 1.95 eps (7 states, L/lambda 1.5-10.5).
+    ("energy", "periodic", "float64"): (8 * EPS, 0.0, "closed form in K, R_D; measured 1.95 eps"),
+    # x(s) of the periodic profile (ellipj + ellipeinc, reduced amplitude) against quadrature of cos(phi):
+    # measured 2.2 eps relative; near x = 0 the error is absolute, the rounding of the terms of size ~ L in
+    # s - (2/q)[(u - calE(u)) - (u_0 - calE(u_0))]: measured 0.3 eps per unit L/lambda.
+    ("x", "periodic", "float64"): (8 * EPS, 4 * EPS, "measured 2.2 eps; atol per unit L/lambda, measured 0.3 eps"),
+    # Sheet.solve on its grid (36 nodes per wavelength: 55 at L/lambda = 1.5) against the exact wrinkle,
+    # Delta/lambda <= 0.3: P measured 5.6e-13, E 3.1e-13, max|h|/lambda 2.0e-11 (the grid's error grows with
+    # the amplitude: 2.2e-9 in max|h| at Delta/lambda = 0.6); a factor 10 of margin.
+    ("P", "sheet-solve", "float64"): (0.0, 5e-12, "measured 5.6e-13 (55 nodes)"),
+    ("max|h|", "sheet-solve", "float64"): (0.0, 2e-10, "measured 2.0e-11 (55 nodes)"),
     # --- the full hinged problem by Chebyshev collocation (verify.bvp.collocation) ---
     # P, Delta and max|h| against the exact periodic branch (asymptotics.wrinkle), L = 7 pi,
     # N = 100 and L = 11 pi, N = 140, Delta below the first singular point: measured worst
@@ -117,6 +139,11 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     # Against the fixed-load shooting of verify.references.stability (DOP853, rtol 1e-12, Brent xtol 1e-15):
     # the modulus k measured to agree to 3.2e-13 relative (N = 7, 11, odd and even modes).
     ("k_singular", "exact-vs-shooting", "float64"): (1e-10, 0.0, "DOP853 rtol 1e-12; measured 3.2e-13"),
+    # Newton at fixed Delta started on the even singular point of the periodic branch (L = 7 pi, 32 nodes per
+    # wavelength) and accepted on the residual floor (its update test cannot pass there): a singular point is
+    # a double root, where the state is determined only to ~sqrt(eps) relative; P measured 1.8e-9 off the
+    # exact periodic P.
+    ("P", "newton-at-singular-point", "collocation"): (float(np.sqrt(EPS)), 0.0, "double root; measured 1.8e-9"),
 }
 
 

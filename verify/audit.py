@@ -1,9 +1,13 @@
 """The audit: run every claim's check and write the report.
 
 ``python -m verify audit`` runs all checks with a progress bar and writes a
-folder (default ``report/``) with ``report.md`` (summary, errata, then claim
-by claim), ``audit.json`` and plots; ``--json`` prints the JSON to standard
-output instead of a summary.  ``--only a,b`` selects claims by id or by
+folder (default ``report/``) with ``report.md`` (contents, summary, errata,
+then the paper section by section, claims headed by their equation numbers;
+see :mod:`verify.report_doc`), ``audit.json`` (every result in full), plots,
+and, when ``pdflatex`` is on the PATH, ``audit.tex`` and ``audit.pdf``
+(:mod:`verify.report_tex`; ``--no-pdf`` skips it); ``--json`` prints the JSON
+to standard output instead.  ``--paper`` names the paper's LaTeX source, read
+for its numbering (default ``$WF_PAPER`` or ``../shared/paper/``).  ``--only a,b`` selects claims by id or by
 section label (``sec_system``).  The exit status is 0 whatever the paper's
 verdicts, and 1 only when a check itself fails to run.
 """
@@ -94,51 +98,34 @@ def to_json(results) -> dict:
     }
 
 
-def _md_value(v, width=400):
-    s = json.dumps(v, default=str) if not isinstance(v, str) else v
-    return s if len(s) <= width else s[:width] + " ..."
+def write_report(data: dict, outdir: Path, *, wall_seconds: float | None = None, paper=None,
+                 pdf: bool = True) -> dict[str, Path | str]:
+    """Write ``report.md``, ``audit.json`` and (with ``pdflatex``) ``audit.pdf`` into ``outdir``.
 
+    ``wall_seconds`` is the measured wall time of the checks, stated in the
+    summary; ``paper`` the paper's LaTeX source (default
+    :func:`verify.paper_index.default_path`), read for the numbering.
+    Returns the files written (and, under ``"pdf_skipped"``, why there is no
+    PDF).  Each file is written atomically (``*.new``, then ``os.replace``).
+    """
+    from . import report_doc, report_tex
 
-def write_report(data: dict, outdir: Path) -> Path:
-    """Write ``report.md`` and ``audit.json`` (atomically) into ``outdir``."""
     outdir.mkdir(parents=True, exist_ok=True)
-    results = data["claims"]
-    counts = {}
-    for r in results:
-        counts[r["verdict"]] = counts.get(r["verdict"], 0) + 1
-    lines = ["# Audit of the paper", "", f"Paper: {data['paper']}", "", "## Summary", ""]
-    lines += ["| verdict | claims |", "| --- | --- |"] + [f"| {k} | {v} |" for k, v in sorted(counts.items())]
-    total = sum(r["seconds"] for r in results)
-    lines += ["", f"{len(results)} claims, checks took {total:.1f} s in all.", "", "## Errata", ""]
-    errata = [r for r in results if r["id"] in data["errata"]]
-    if not errata:
-        lines.append("None found among the claims checked so far.")
-    for r in errata:
-        lines += [f"### `{r['id']}` ({r['verdict']})", "", f"Paper: {r['statement']}", ""]
-        if r.get("corrected"):
-            lines += [f"Corrected: {r['corrected']}", ""]
-        lines += [f"Evidence: {_md_value(r['evidence'], 1200)}", ""]
-    lines += ["## Claim by claim", ""]
-    section = None
-    for r in results:
-        if r["section"] != section:
-            section = r["section"]
-            lines += [f"### {section}", ""]
-        lines += [f"#### `{r['id']}`: {r['verdict']} ({r['seconds']:.2f} s)", "", f"- statement: {r['statement']}"]
-        if r["derived"]:
-            lines.append(f"- derived: `{_md_value(r['derived'])}`")
-        if r.get("corrected"):
-            lines.append(f"- corrected: {r['corrected']}")
-        ev = {k: v for k, v in r["evidence"].items() if k not in ("traceback", "plot")}
-        lines.append(f"- evidence: {_md_value(ev, 800)}")
-        if "plot" in r["evidence"]:
-            lines += ["", f"![{r['id']}]({r['evidence']['plot']})"]
-        lines.append("")
-    for name, text in (("report.md", "\n".join(lines) + "\n"), ("audit.json", json.dumps(data, indent=1) + "\n")):
+    index, note = report_doc.read_index(paper)
+    doc = report_doc.build(data, index, wall_seconds=wall_seconds, paper_note=note)
+    written: dict[str, Path | str] = {}
+    for name, text in (("report.md", report_doc.markdown(doc)), ("audit.json", json.dumps(data, indent=1) + "\n")):
         tmp = outdir / (name + ".new")
         tmp.write_text(text)
         os.replace(tmp, outdir / name)
-    return outdir / "report.md"
+        written[name] = outdir / name
+    if not pdf:
+        written["pdf_skipped"] = "not asked for (--no-pdf)"
+    elif report_tex.pdflatex_available() is None:
+        written["pdf_skipped"] = "pdflatex is not on the PATH"
+    else:
+        written["audit.pdf"] = report_tex.build_pdf(doc, outdir)
+    return written
 
 
 def main(args) -> int:
@@ -147,20 +134,34 @@ def main(args) -> int:
     plot_dir = None if args.json or args.no_plots else outdir
     if plot_dir is not None:
         plot_dir.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
     with single_blas_thread():  # the boundary-value checks factor many small matrices
         results = run_checks(claims, Context(plot_dir=plot_dir), progress=not args.quiet)
+    wall = time.perf_counter() - t0
     data = to_json(results)
     if args.json:
         json.dump(data, sys.stdout, indent=1)
         sys.stdout.write("\n")
     else:
-        path = write_report(data, outdir)
+        t1 = time.perf_counter()
+        try:
+            written = write_report(data, outdir, wall_seconds=wall, paper=getattr(args, "paper", None),
+                                   pdf=not getattr(args, "no_pdf", False))
+        except RuntimeError as exc:  # pdflatex failed: the Markdown and the JSON are written
+            print(f"audit: {exc}", file=sys.stderr)
+            return 1
+        t_report = time.perf_counter() - t1
         counts = {}
         for r in results:
             counts[r["verdict"]] = counts.get(r["verdict"], 0) + 1
         print(f"audit: {len(results)} claims: " + ", ".join(f"{v} {k}" for k, v in sorted(counts.items())))
         print(f"errata: {', '.join(data['errata']) or 'none'}")
-        print(f"report: {path}")
+        print(f"checks: {wall:.1f} s wall time; report written in {t_report:.1f} s")
+        print(f"report: {written['report.md']}")
+        if "audit.pdf" in written:
+            print(f"pdf: {written['audit.pdf']}")
+        else:
+            print(f"pdf: skipped ({written['pdf_skipped']})")
     for r in results:
         if r["verdict"] == "error":
             print(f"check failed to run: {r['id']}: {r['evidence']['error']}", file=sys.stderr)

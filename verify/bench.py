@@ -28,10 +28,20 @@ too), with calls interleaved and the minimum over repeats taken, so that the
 load of a shared machine cancels; and the generated float64 code's error at
 each hard edge.
 
+Each method's error is also split (keys ``max_rel_error_own_domain``,
+``max_rel_error_hard_edges``): over its own domain without the hard edges
+(the whole sample, except the series, which count only where the dispatcher
+uses them, and the m -> 1 formulas, on m1 <= 1e-3), and at the hard edges
+inside that domain, so that each method shows the error it has where it is
+meant to be used.
+
 Written to the output folder (default ``report/bench/``): ``bench.md`` (the
-tables), ``bench.json`` and ``pareto.png`` (log-log time against error, one
-panel per quantity).  ``--json`` prints the list of ``{quantity, method,
-seconds_per_eval, max_rel_error, n_points}`` to standard output.
+tables), ``bench.json``, ``pareto.png`` (log-log time against the error on
+the own domain, one panel per family of quantities, each quantity's Pareto
+front, the hard-edge errors as crosses, the float64 epsilon and the requested
+tolerance as lines) and ``pareto.caption.md`` (what it draws, with the table
+of its points).  ``--json`` prints the list of rows (:data:`KEYS`) to
+standard output.
 """
 
 from __future__ import annotations
@@ -50,14 +60,20 @@ __all__ = ["add_parser", "main", "run", "KEYS"]
 
 REF_DPS = 50
 TWO_PI = 2 * math.pi
-#: keys of every JSON row
-KEYS = ("quantity", "method", "seconds_per_eval", "max_rel_error", "n_points")
+#: keys of every JSON row: ``max_rel_error`` over the whole sample (hard edges included, as before);
+#: ``max_rel_error_own_domain`` over the method's own domain without the hard edges, and
+#: ``max_rel_error_hard_edges`` over the hard edges inside that domain (None where there are none)
+KEYS = ("quantity", "method", "seconds_per_eval", "max_rel_error", "n_points", "domain",
+        "max_rel_error_own_domain", "n_points_own_domain", "max_rel_error_hard_edges", "n_hard_edges")
 L_PERIODIC = 7 * math.pi  # L/lambda = 3.5, N = 7 (the paper's Fig. 2)
 
 
 def add_parser(subparsers):
     """Register the ``bench`` subcommand on an argparse ``subparsers`` object."""
-    b = subparsers.add_parser("bench", help="speed against error of every evaluation method")
+    b = subparsers.add_parser("bench", help="speed against error of every evaluation method",
+                              description="Time per evaluation (seconds) against the largest relative error "
+                                          f"(against mpmath at {REF_DPS} digits) of every evaluation method, on fixed "
+                                          "samples; a table (bench.md, bench.json) and a Pareto plot in --out.")
     b.add_argument("--json", action="store_true", help="print the results as JSON to standard output")
     b.add_argument("--out", default="report/bench", help="output folder (default: report/bench/)")
     b.add_argument("--quick", action="store_true", help="small samples and few repeats (for tests)")
@@ -182,6 +198,90 @@ def _profile_points(S, which):
     pars = [("m", 1e-12), ("m", 0.3), ("m1", 0.3), ("m1", 1e-8), ("m1", 1e-15)]
     L = TWO_PI * 20.0
     return [(f * L, p, L) for p in pars for f in S["sfrac"]]
+
+
+def _close(x, vals):
+    x = np.asarray(x, dtype=float)
+    return np.any([np.isclose(x, v, rtol=1e-9, atol=0.0) for v in vals], axis=0)
+
+
+def _point_params(S):
+    """For each reference key: the parameters of its points, and which points are hard edges.
+
+    ``{ref: {"edge": bool array, name: array, ...}}`` in the order of the reference list; the hard
+    edges are those of the module docstring (k = 1e-8 and 0.999, Delta/L = 1e-16 and 1/9, m = 1e-12,
+    m1 = 1e-15, L/lambda = 2 and 1e4), and m = 0.999 for the Landau sample.
+    """
+    k, t = S["k"], S["t"]
+    ms, m1b = S["ms"], S["m1b"]
+    m = np.concatenate([ms, 1 - m1b])
+    m1 = np.concatenate([1 - ms, m1b])
+    Lr = np.concatenate([S["Ls"], S["Lb"]]) / TWO_PI
+    fold_edge = (np.concatenate([_close(ms, [1e-12]), _close(m1b, [1e-15])]) | _close(Lr, [2.0, 1e4]))
+    fold = {"edge": fold_edge, "m": m, "m1": m1, "L/lambda": Lr}
+    Lsm, Lw = S["Lsm"] / TWO_PI, S["Lw"] / TWO_PI
+    small = {"edge": _close(S["msm"], [1e-12]) | _close(Lsm, [2.0, 1e4]), "m": S["msm"], "L/lambda": Lsm}
+    kp = S["hp_k"]
+    hf_m = np.where(S["hf_isM"], S["hf_v"], 1 - S["hf_v"])
+    hf_m1 = np.where(S["hf_isM"], 1 - S["hf_v"], S["hf_v"])
+    return {
+        "dl": {"edge": _close(k, [1e-8, 0.999]), "k": k},
+        "pd": {"edge": _close(t, [1e-16, 1 / 9]), "Delta/L": t},
+        "fp": fold, "fd": fold, "fpD": fold,
+        "fps": small, "fds": small,
+        "fpW": {"edge": _close(Lw, [2.0, 1e4]), "t": S["tw"], "L/lambda": Lw},
+        "K1": {"edge": _close(S["m1_K"], [1e-15]), "m1": S["m1_K"]},
+        "bvp": {"edge": np.zeros(len(_bvp_t()), dtype=bool), "Delta/L": np.array(_bvp_t())},
+        "hp": {"edge": _close(kp, [1e-8, 0.999]), "k": kp},
+        "hf": {"edge": (S["hf_isM"] & _close(S["hf_v"], [1e-12])) | (~S["hf_isM"] & _close(S["hf_v"], [1e-15])),
+               "m": hf_m, "m1": hf_m1},
+        "lg": {"edge": _close(S["ml"], [0.999]), "m": S["ml"], "tau": S["taul"]},
+    }
+
+
+# The own domain of a method where it is narrower than its quantity's sample: the dispatcher's stated
+# domains for the series (verify.dispatch: k <= 1/2, Landau m <= 0.2), and m1 <= 1e-3 for the m -> 1
+# formulas (K = log(4/sqrt(m1)) drops O(m1 log m1): 1e-4 relative there).  Everything else claims the
+# whole sample.
+def _domain(quantity, method):
+    """(text, predicate on a point-parameter dict -> bool mask) of a method's own domain."""
+    if method.startswith("series k^"):
+        return "k <= 1/2", lambda p: p["k"] <= 0.5
+    if method.startswith("Landau series m^"):
+        return "m <= 0.2", lambda p: p["m"] <= 0.2
+    if method.startswith("asymptotic ") or (method.startswith("infinite-sheet limit") and "near" not in quantity):
+        return "m1 <= 1e-3", lambda p: p["m1"] <= 1e-3
+    if method.startswith("infinite-sheet limit"):
+        return "whole sample (outside the limit's m -> 1: the wrong model, drawn for scale)", None
+    return "whole sample", None
+
+
+def _rel_errors(got, ref):
+    """Per-point relative errors against the references (relative to the amplitude for profiles); inf if not finite."""
+    out = []
+    with mpmath.workdps(REF_DPS):
+        for g, r in zip(np.atleast_1d(np.asarray(got, dtype=object)), ref):
+            scale = abs(r[1]) if isinstance(r, tuple) else abs(r)
+            r = r[0] if isinstance(r, tuple) else r
+            g = mpmath.mpf(g) if not isinstance(g, mpmath.mpf) else g
+            e = abs(g - r) / scale if scale != 0 else abs(g)
+            out.append(float(e) if mpmath.isfinite(e) else float("inf"))
+    return np.array(out)
+
+
+def _split_errors(errs, params, quantity, method):
+    """The error keys of a row: own domain without the hard edges, and the hard edges inside it."""
+    text, pred = _domain(quantity, method)
+    n = errs.size
+    inside = np.ones(n, dtype=bool) if pred is None else np.asarray(pred(params), dtype=bool)[:n]
+    edge = np.asarray(params["edge"], dtype=bool)[:n]
+    own, hard = inside & ~edge, inside & edge
+
+    def mx(sel):
+        return float(np.max(errs[sel])) if sel.any() else None
+
+    return {"domain": text, "max_rel_error_own_domain": mx(own), "n_points_own_domain": int(own.sum()),
+            "max_rel_error_hard_edges": mx(hard), "n_hard_edges": int(hard.sum())}
 
 
 def _references(S, quick):
@@ -480,7 +580,7 @@ def _methods(S, quick):
     # ---------------- the Landau energy
     ml, taul = S["ml"], S["taul"]
     q = "Landau Delta G(m, tau)"
-    add(q, "generated float64 (exact in K, R_D)", lambda: limits_f64.landau_energy_of_m(ml, taul), "lg")
+    add(q, "generated float64 (series below m = 1/64, K, w, q by AGM above)", lambda: limits_f64.landau_energy_of_m(ml, taul), "lg")
     for o in (2, 3, 4, 6):
         add(q, f"Landau series m^{o}" + (" = Eq. (Landau)" if o == 4 else ""),
             lambda o=o: getattr(limits_f64, f"landau_energy_series_m{o}")(ml, taul), "lg")
@@ -675,6 +775,7 @@ def run(quick=False, progress=True):
     if not _flint_available():  # pragma: no cover
         methods = [x for x in methods if not x[1].startswith("flint")]
         timed = [x for x in timed if not x[1].startswith("flint")]
+    params = _point_params(S)
     results = []
     for (q, name, fn, ref, vec), (_, _, fn_t, _, _) in tqdm(list(zip(methods, timed)), desc="bench",
                                                            disable=not progress, file=sys.stderr):
@@ -690,10 +791,13 @@ def run(quick=False, progress=True):
         except (ValueError, ArithmeticError, RuntimeError) as exc:  # outside its domain: reported, not fatal
             print(f"bench: {q} / {name} failed: {exc}", file=sys.stderr)
             t, err = float("nan"), float("nan")
+            split = _split_errors(np.full(npts, np.nan), params[ref], q, name)
         else:
-            err = _max_rel(out, R[ref])
+            errs = _rel_errors(out, R[ref])
+            err = float(np.max(errs)) if errs.size else float("nan")
+            split = _split_errors(errs, params[ref], q, name)
         results.append({"quantity": q, "method": name, "seconds_per_eval": t / npts,
-                        "max_rel_error": err, "n_points": npts})
+                        "max_rel_error": err, "n_points": npts} | split)
     ratios = _ratio_to_scipy(20000 if quick else 100000, 5 if quick else 15)
     edges = _hard_edges()
     return results, ratios, edges
@@ -705,11 +809,19 @@ def _markdown(results, ratios, edges):
              "(profiles: error relative to the amplitude); time per evaluation is the minimum over repeats (vectorized",
              "methods on the sample repeated to about 2e4 points, scalar loops for mpmath, Arb and the boundary-value",
              "solver).", "",
-             "| quantity | method | s/eval | max rel. error | points |", "|---|---|---:|---:|---:|"]
+             "The last three columns split the error: over the method's own domain without the hard edges (the",
+             "series only where they are meant to be used), and at the hard edges inside that domain.", "",
+             "| quantity | method | s/eval | max rel. error | points | own domain | error on own domain | "
+             "error at hard edges |", "|---|---|---:|---:|---:|---|---:|---:|"]
+
+    def fmt(e, none="not finite"):
+        return none if e is None else format(e, ".3g")
+
     for r in results:
-        e = r["max_rel_error"]
         lines.append(f"| {r['quantity']} | {r['method']} | {r['seconds_per_eval']:.3g} | "
-                     f"{'not finite' if e is None else format(e, '.3g')} | {r['n_points']} |")
+                     f"{fmt(r['max_rel_error'])} | {r['n_points']} | {r.get('domain', '')} | "
+                     f"{fmt(r.get('max_rel_error_own_domain'), '-')} ({r.get('n_points_own_domain', 0)} points) | "
+                     f"{fmt(r.get('max_rel_error_hard_edges'), '-')} ({r.get('n_hard_edges', 0)} points) |")
     lines += ["", "## Generated float64 code against the bare SciPy calls of its expression (same run, interleaved)", "",
               "| quantity | bare SciPy calls | generated s/eval | SciPy s/eval | ratio |", "|---|---|---:|---:|---:|"]
     for q, calls, tg, ts in ratios:
@@ -720,33 +832,197 @@ def _markdown(results, ratios, edges):
     return "\n".join(lines) + "\n"
 
 
-def _plot(results, path):
+# The Pareto plot's panels: the quantities grouped by family (a quantity not listed gets a panel of its own).
+FAMILIES = (
+    ("periodic branch (forward)", ("periodic Delta/L(k)", "periodic profile h(s), L = 7 pi")),
+    ("fold branch (forward)", ("fold P(m)", "fold Delta(m)", "fold profile h(s), L/lambda = 20")),
+    ("fold branch, weak localization (m <= 0.1)", ("fold P(m), m <= 0.1", "fold Delta(m), m <= 0.1")),
+    ("inversions (given Delta)", ("periodic P(Delta/L)", "fold P(Delta)", "fold P(Delta), Delta near Delta_F")),
+    ("Landau expansion", ("Landau Delta G(m, tau)",)),
+    ("special function", ("K near m=1",)),
+)
+#: the tolerance line of the Pareto plot when none is requested (the dispatcher's examples ask for 1e-12)
+PLOT_TOLERANCE = 1e-12
+EPS64 = float(np.finfo(float).eps)
+
+# method kinds, by the start of the method's name: colour of the marker and the legend's text
+_KINDS = (
+    ("series", ("series", "weak series", "Landau series"), "C0", "truncated series"),
+    ("gen64", ("generated float64",), "C3", "generated float64"),
+    ("hand64", ("asymptotics.wrinkle", "asymptotics.numeric", "scipy ellipkm1", "scipy 2 elliprg"), "C1",
+     "hand-written float64 / accurate SciPy"),
+    ("naive", ("naive scipy", "scipy ellipk(1 - m1)"), "C7", "naive SciPy"),
+    ("asym", ("asymptotic ", "infinite-sheet limit"), "C5", "asymptotic formula / limit"),
+    ("genmp", ("generated mpmath",), "C2", "generated mpmath"),
+    ("mp", ("mpmath",), "C4", "mpmath, defining formula"),
+    ("arb", ("flint arb",), "C6", "python-flint Arb"),
+    ("bvp", ("BVP collocation",), "C8", "boundary-value solver"),
+)
+_MARKERS = ("o", "s", "^", "D", "v")
+_LINES = ("-", "--", ":", "-.", (0, (5, 1, 1, 1, 1, 1)))
+
+
+def _kind(method):
+    for key, starts, col, text in _KINDS:
+        if method.startswith(starts):
+            return key, col, text
+    return "other", "k", "other"
+
+
+def _tag(method):
+    """The short parameter drawn beside a point: a series' order, digits, bits, nodes."""
+    import re
+
+    for pat in (r"\^(\d+)", r"(\d+) digits", r"(\d+) bits", r"N=(\d+)"):
+        m = re.search(pat, method)
+        if m:
+            return m.group(1)
+    return ""
+
+
+def _front(points):
+    """The Pareto front of (time, error) points: each point no other is both faster and more accurate than."""
+    pts = sorted(points)
+    front, best = [], float("inf")
+    for t, e in pts:
+        if e < best:
+            front.append((t, e))
+            best = e
+    return front
+
+
+def plot_data(results, floor=1e-40):
+    """What the Pareto plot draws: ``{family: [{quantity, method, t, own, edges, kind, tag, front}, ...]}``.
+
+    ``own`` is the error on the method's own domain without the hard edges, ``edges`` the error at the
+    hard edges inside it (None where there are none); errors below ``floor`` (exact results) are drawn at
+    ``floor``.  ``front`` says whether the point is on its quantity's Pareto front (by ``own``).
+    """
+    listed = {q for _, qs in FAMILIES for q in qs}
+    fams = [(f, qs) for f, qs in FAMILIES] + [(q, (q,)) for q in dict.fromkeys(r["quantity"] for r in results)
+                                              if q not in listed]
+    out = {}
+    for fam, qs in fams:
+        rows = []
+        for q in qs:
+            pts = []
+            for r in results:
+                if r["quantity"] != q:
+                    continue
+                t = r["seconds_per_eval"]
+                own = r.get("max_rel_error_own_domain", r["max_rel_error"])
+                if t is None or own is None or not (math.isfinite(t) and math.isfinite(own)):
+                    continue
+                edges = r.get("max_rel_error_hard_edges")
+                pts.append({"quantity": q, "method": r["method"], "t": t, "own": max(own, floor),
+                            "edges": None if edges is None or not math.isfinite(edges) else max(edges, floor),
+                            "kind": _kind(r["method"]), "tag": _tag(r["method"]), "domain": r.get("domain", "")})
+            fr = set(_front([(p["t"], p["own"]) for p in pts]))
+            for p in pts:
+                p["front"] = (p["t"], p["own"]) in fr
+            rows += pts
+        if rows:
+            out[fam] = rows
+    return out
+
+
+def _plot(results, path, tolerance=PLOT_TOLERANCE):
+    """The Pareto plot: one panel per family, time per evaluation against the error on each method's own domain.
+
+    Colour = the kind of method, marker = the quantity (with its Pareto front as a step line), the small
+    number beside a point = its order, digits, bits or nodes; a cross above or below a point = the same
+    method's error at the hard edges of its domain, where that differs by more than a factor 10.  The
+    float64 epsilon and the requested tolerance are horizontal lines.
+    """
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    from matplotlib.lines import Line2D
+    from matplotlib.ticker import NullFormatter
 
-    qs = list(dict.fromkeys(r["quantity"] for r in results))
-    ncol = 3
-    nrow = -(-len(qs) // ncol)
-    fig, axes = plt.subplots(nrow, ncol, figsize=(5.5 * ncol, 4.5 * nrow), squeeze=False)
-    floor = 1e-45  # an exact (0) error is drawn here
-    for ax in axes.ravel()[len(qs):]:
-        ax.set_visible(False)
-    for ax, q in zip(axes.ravel(), qs):
-        for r in (r for r in results if r["quantity"] == q):
-            e, t = r["max_rel_error"], r["seconds_per_eval"]
-            if t is None or e is None:
-                continue
-            e = max(e, floor)
-            ax.loglog(t, e, "o")
-            ax.annotate(r["method"], (t, e), fontsize=6)
-        ax.set_title(q, fontsize=9)
-        ax.set_xlabel("seconds per evaluation")
-        ax.set_ylabel("max relative error")
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    from verify.scenes.render import label_text
+
+    data = plot_data(results)
+    fams = list(data)
+    ncol = 3 if len(fams) > 4 else 2
+    nrow = -(-len(fams) // ncol)
+    with plt.rc_context({"font.size": 13, "axes.titlesize": 14, "axes.labelsize": 13, "legend.fontsize": 11}):
+        fig, axes = plt.subplots(nrow, ncol, figsize=(7.2 * ncol, 6.6 * nrow), squeeze=False, layout="constrained")
+        for ax in axes.ravel()[len(fams):]:
+            ax.set_visible(False)
+        kinds_used = {}
+        for ax, fam in zip(axes.ravel(), fams):
+            rows = data[fam]
+            qs = list(dict.fromkeys(p["quantity"] for p in rows))
+            qh = []
+            for iq, q in enumerate(qs):
+                mk, ls = _MARKERS[iq % len(_MARKERS)], _LINES[iq % len(_LINES)]
+                pts = [p for p in rows if p["quantity"] == q]
+                fr = sorted((p["t"], p["own"]) for p in pts if p["front"])
+                if len(fr) > 1:
+                    xs = [fr[0][0]] + [x for x, _ in fr[1:] for _ in (0, 1)]
+                    ys = [y for _, y in fr[:-1] for _ in (0, 1)] + [fr[-1][1]]
+                    ax.plot(xs, ys, color="0.25", ls=ls, lw=1.3, zorder=2)
+                for p in pts:
+                    key, col, text = p["kind"]
+                    kinds_used[key] = (col, text)
+                    ax.plot(p["t"], p["own"], marker=mk, ls="none", ms=9, color=col, mec="k", mew=0.6, zorder=4)
+                    if p["edges"] is not None and (p["edges"] > 10 * p["own"] or p["edges"] < p["own"] / 10):
+                        ax.plot([p["t"], p["t"]], [p["own"], p["edges"]], color=col, lw=0.8, ls=":", zorder=3)
+                        ax.plot(p["t"], p["edges"], marker="x", ls="none", ms=8, mew=1.8, color=col, zorder=4)
+                    if p["tag"]:
+                        ax.annotate(p["tag"], (p["t"], p["own"]), xytext=(6, -3), textcoords="offset points",
+                                    fontsize=10, color="0.15")
+                qh.append(Line2D([], [], color="0.25", ls=ls, marker=mk, mfc="w", mec="k", ms=8,
+                                 label=label_text(q) + " (front)"))
+            ax.axhline(EPS64, color="k", lw=1.0, ls="--", zorder=1)
+            ax.axhline(tolerance, color="C3", lw=1.2, ls="-.", zorder=1)
+            ax.set_xscale("log")
+            ax.set_yscale("log")
+            ax.set_title(label_text(fam), loc="left")
+            ax.set_xlabel("seconds per evaluation")
+            ax.set_ylabel("max relative error, own domain")
+            ax.grid(True, lw=0.5, alpha=0.35)
+            lo, hi = ax.get_ylim()
+            ax.set_ylim(min(lo, EPS64 / 10, tolerance / 10), max(hi, 10.0))
+            # at least two decades of time, so that the log axis has labelled decades and no crowded
+            # minor-tick labels (a family whose methods all take a few ns would otherwise get them)
+            xlo, xhi = ax.get_xlim()
+            if xhi / xlo < 100:
+                mid = math.sqrt(xlo * xhi)
+                ax.set_xlim(mid / 10, mid * 10)
+            ax.xaxis.set_minor_formatter(NullFormatter())
+            ax.legend(handles=qh + [Line2D([], [], color="k", ls="--", label=f"float64 epsilon {EPS64:.1e}"),
+                                    Line2D([], [], color="C3", ls="-.", label=f"requested tolerance {tolerance:g}")],
+                      loc="upper left", bbox_to_anchor=(0.0, -0.13), frameon=False, fontsize=11)
+        kh = [Line2D([], [], ls="none", marker="o", ms=9, color=c, mec="k", label=t) for c, t in kinds_used.values()]
+        kh.append(Line2D([], [], ls="none", marker="x", ms=8, mew=1.8, color="0.3",
+                         label="the same method at the hard edges (where 10x off)"))
+        fig.legend(handles=kh, loc="outside upper center", ncol=min(5, len(kh)), frameon=False, fontsize=12)
+        fig.savefig(path, dpi=90)
+        plt.close(fig)
+
+
+def _caption(results, tolerance=PLOT_TOLERANCE):
+    """pareto.caption.md: what the plot draws, and the own-domain and hard-edge errors of every method."""
+    lines = ["# Speed against error (pareto.png)", "",
+             "Each panel is one family of quantities. A point is one method: its time per evaluation against its "
+             "maximum relative error on its own domain (against a 50-digit mpmath reference), without the hard "
+             "edges; a cross on a dotted stem is the same method's error at the hard edges of that domain, drawn "
+             "where it differs by more than a factor 10. Colour: the kind of method; marker: the quantity, whose "
+             "Pareto front (no method both faster and more accurate) is the step line; the number beside a point: "
+             "its order, digits, bits or collocation nodes. Dashed: float64 epsilon "
+             f"({EPS64:.2e}); dash-dot: the requested tolerance ({tolerance:g}). Errors below 1e-40 (exact) are "
+             "drawn at 1e-40.", "",
+             "| family | quantity | method | own domain | s/eval | error, own domain | error, hard edges | on front |",
+             "|---|---|---|---|---:|---:|---:|---|"]
+    for fam, rows in plot_data(results).items():
+        for p in rows:
+            e = "-" if p["edges"] is None else f"{p['edges']:.2e}"
+            lines.append(f"| {fam} | {p['quantity']} | {p['method']} | {p['domain']} | {p['t']:.2e} | "
+                         f"{p['own']:.2e} | {e} | {'yes' if p['front'] else ''} |")
+    return "\n".join(lines) + "\n"
 
 
 def _strict(results):
@@ -763,7 +1039,9 @@ def main(args) -> int:
     md = _markdown(results, ratios, edges)
     (out / "bench.md").write_text(md)
     (out / "bench.json").write_text(json.dumps(results, indent=1))
-    _plot(results, out / "pareto.png")
+    tolerance = getattr(args, "tolerance", None) or PLOT_TOLERANCE
+    _plot(results, out / "pareto.png", tolerance)
+    (out / "pareto.caption.md").write_text(_caption(results, tolerance))
     if getattr(args, "json", False):
         json.dump(results, sys.stdout, indent=1)
         sys.stdout.write("\n")

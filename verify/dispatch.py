@@ -34,8 +34,12 @@ Quantities (each says whether it takes the modulus k or the parameter m):
 
 ==============================  =============================================
 ``"periodic Delta/L(k)"``        domain ``{"k": ...}``, modulus k in [0, 1)
-``"periodic P(Delta/L)"``        domain ``{"delta": ...}``, delta = Delta/L in
-                                 [0, 1/9], L = N pi (the commensurate load)
+``"periodic P(Delta/L)"``        domain ``{"delta": ...}`` (and optionally
+                                 ``"L"``), delta = Delta/L in [0, 1/9], L = N
+                                 pi (the commensurate load, which does not
+                                 depend on N; the mode is
+                                 :func:`asymptotics.wrinkle.primary_mode`,
+                                 n = N, the branch born at onset)
 ``"fold P(m)"``                  domain ``{"m": ..., "L": ...}``, parameter m
                                  in [0, 1) (or ``"m1"`` instead of ``"m"``)
 ``"fold Delta(m)"``              the same domain, Delta = 16 E K/L
@@ -47,7 +51,9 @@ Quantities (each says whether it takes the modulus k or the parameter m):
                                  ``landau_energy_of_m``; mpmath: the same
                                  closed form in K, R_D
 ``"fold P(Delta)"``              domain ``{"Delta": ..., "L": ...}``, Delta in
-                                 [Delta_F, L), Delta_F = 4 pi^2/L.  Series
+                                 [Delta_F, L), Delta_F = 4 pi^2/L, L = N pi
+                                 with N odd (where the multiple-scale fold
+                                 branch of Sec. IV holds).  Series
                                  ``fold_P_of_delta_series_t{1,2}`` for t =
                                  L (Delta - Delta_F)/pi^2 <= 0.05; float64 and
                                  mpmath ``fold_m_m1_of_delta`` then
@@ -65,8 +71,16 @@ Examples
 'generated float64'
 >>> dispatch("Landau Delta G(m, tau)", {"m": [1e-4], "tau": 5.0}, 1e-3).method
 'series m^2'
->>> dispatch("fold P(Delta)", {"Delta": [20.0], "L": 50.0}, 1e-12).method
+>>> dispatch("fold P(Delta)", {"Delta": [20.0], "L": 15 * math.pi}, 1e-12).method
 'generated float64'
+
+Input outside a quantity's domain is a ``ValueError`` naming the key and
+its range; so is a key the quantity does not take:
+
+>>> dispatch("periodic P(Delta/L)", {"delta": [0.5]}, 1e-12)
+Traceback (most recent call last):
+...
+ValueError: delta must lie in [0.0, 0.1111111111111111], got 0.5
 """
 
 from __future__ import annotations
@@ -79,10 +93,11 @@ import numpy as np
 import scipy.special
 
 from asymptotics._generated import fold_f64, fold_mp, limits_f64, periodic_f64, periodic_mp, series_f64
-from asymptotics._validate import check_delta_fold, checked, checked_parameter
+from asymptotics._validate import check_commensurate, check_delta_fold, checked, checked_parameter, fmt
 from asymptotics.jacobi import mpmath_ellipk
+from asymptotics.wrinkle import primary_mode
 
-__all__ = ["Choice", "QUANTITIES", "dispatch"]
+__all__ = ["Choice", "DOMAIN_KEYS", "QUANTITIES", "check_fold_length", "dispatch"]
 
 EPS = float(np.finfo(float).eps)
 # Generated float64 code: the tolerance table's bounds are 5-8 eps (tests/tolerances.py, "generated").
@@ -98,8 +113,17 @@ class Choice:
     error_estimate: float
 
 
-def _as(domain, name):
-    return np.atleast_1d(np.asarray(domain[name], dtype=float))
+# the widest range of each domain key (lo, hi, lo_open, hi_open); a quantity may narrow it
+_RANGES = {"k": (0.0, 1.0, False, True), "delta": (0.0, 1 / 9, False, False), "m": (0.0, 1.0, False, True),
+           "m1": (0.0, 1.0, True, False), "L": (0.0, None, True, False), "tau": (0.0, None, True, False),
+           "Delta": (0.0, None, False, False)}
+
+
+def _as(domain, name, rng=None):
+    """The domain's array ``name`` as float64, at least 1-d; a string, a bool, NaN, inf or a value outside
+    the key's range (``rng``, default :data:`_RANGES`) is a ``ValueError`` naming the key and the range."""
+    lo, hi, lo_open, hi_open = rng or _RANGES.get(name, (None, None, False, False))
+    return np.atleast_1d(checked(name, domain[name], lo, hi, lo_open=lo_open, hi_open=hi_open))
 
 
 def _rel_step(lo, hi, factor):
@@ -111,7 +135,7 @@ def _rel_step(lo, hi, factor):
 # --------------------------------------------------------------------------- periodic Delta/L(k)
 def _dl_series(order):
     def run(dom):
-        k = _as(dom, "k")
+        k = checked("k", _as(dom, "k"), 0.0, 1.0, hi_open=True)
         if np.max(k) > 0.5:  # the series in k^2 is used for k <= 1/2 only (its terms fall by k^2 <= 1/4)
             return None
         lo = getattr(series_f64, f"periodic_delta_over_L_series_k{order}")(k)
@@ -138,9 +162,27 @@ def _dl_mp(dps):
 L_COMM = 7 * math.pi  # P_commensurate does not depend on N; any L = N pi
 
 
+_DELTA_MAX = 1 / 9  # the domain of the quantity: where the series' terms fall by 4 and P has no cancellation
+
+
+def _pd_args(dom):
+    """``(delta, L)``: delta in [0, 1/9] (float64 array), L = N pi (default 7 pi) on its primary mode n = N."""
+    t = checked("delta", _as(dom, "delta"), 0.0, _DELTA_MAX)
+    if "L" not in dom:
+        return t, L_COMM
+    L = dom["L"]
+    if np.ndim(L) != 0:
+        raise ValueError(f"L must be one number (L = N pi, N >= 1), got an array of shape {np.shape(L)}")
+    N = check_commensurate(checked("L", L, 0.0, None, lo_open=True)[()])
+    n = primary_mode(float(L))
+    if n != N:  # the commensurate load is that of mode N: it must be the branch born at onset
+        raise ArithmeticError(f"the primary mode at L = {fmt(L)} is {n}, not N = {N}")
+    return t, float(L)
+
+
 def _pd_series(order):
     def run(dom):
-        t = _as(dom, "delta")
+        t, _ = _pd_args(dom)
         if np.max(t) > 1 / 9:
             return None
         lo = getattr(series_f64, f"periodic_P_commensurate_series_delta{order}")(t)
@@ -153,17 +195,18 @@ def _pd_series(order):
 
 
 def _pd_f64(dom):
-    t = _as(dom, "delta")
-    k = periodic_f64.periodic_k_of_delta(t * L_COMM, L_COMM)
-    return periodic_f64.periodic_P_commensurate_of_k(k, L_COMM), F64_REL
+    t, Lc = _pd_args(dom)
+    k = periodic_f64.periodic_k_of_delta(t * Lc, Lc)
+    return periodic_f64.periodic_P_commensurate_of_k(k, Lc), F64_REL
 
 
 def _pd_mp(dps):
     def run(dom):
         out = []
+        ts, _ = _pd_args(dom)
         with mpmath.workdps(dps):
             Lc = 7 * mpmath.pi
-            for t in _as(dom, "delta"):
+            for t in ts:
                 k = periodic_mp.periodic_k_of_delta(mpmath.mpf(t) * Lc, Lc)
                 out.append(periodic_mp.periodic_P_commensurate_of_k(k, Lc))
         return np.array(out, dtype=object), 10.0 ** (3 - dps)
@@ -173,10 +216,10 @@ def _pd_mp(dps):
 
 # --------------------------------------------------------------------------- fold P(m), Delta(m)
 def _fold_args(dom):
-    L = _as(dom, "L")
+    L = checked("L", _as(dom, "L"), 0.0, None, lo_open=True)
     if "m1" in dom:
-        return {"m": None, "L": L, "m1": _as(dom, "m1")}
-    return {"m": _as(dom, "m"), "L": L}
+        return {"m": None, "L": L, "m1": checked("m1", _as(dom, "m1"), 0.0, 1.0, lo_open=True)}
+    return {"m": checked("m", _as(dom, "m"), 0.0, 1.0, hi_open=True), "L": L}
 
 
 def _fold_series(order, which):
@@ -235,13 +278,14 @@ def _landau_args(dom):
     if "tau" not in dom:
         raise ValueError("the domain of 'Landau Delta G(m, tau)' must hold 'tau' (tau > 0)")
     tau = checked("tau", _as(dom, "tau"), 0.0, None, lo_open=True)
+    open01 = (0.0, 1.0, True, True)
     if "m1" in dom:
-        m1, tau = np.broadcast_arrays(checked("m1", _as(dom, "m1"), 0.0, 1.0, lo_open=True, hi_open=True), tau)
+        m1, tau = np.broadcast_arrays(_as(dom, "m1", open01), tau)
         return None, m1, tau
     if "m" not in dom:
         raise ValueError("the domain of 'Landau Delta G(m, tau)' must hold the parameter 'm' in (0, 1) "
                          "or its complement 'm1' in (0, 1)")
-    m, tau = np.broadcast_arrays(checked("m", _as(dom, "m"), 0.0, 1.0, lo_open=True, hi_open=True), tau)
+    m, tau = np.broadcast_arrays(_as(dom, "m", open01), tau)
     return m, None, tau
 
 
@@ -398,10 +442,30 @@ def _landau_mp(dps):
 _WEAK_T_MAX = 0.05
 
 
+def check_fold_length(L, name="L", scale=1.0):
+    """Raise ``ValueError`` unless every ``L`` is N pi with N odd: the sheets the multiple-scale fold holds for.
+
+    The fold branch of Sec. IV (asymptotics.fold) is built on h = eps cos(s)
+    H_1(eps s) with a symmetric envelope, on a commensurate sheet L = N pi
+    with N odd.  ``name`` and ``scale`` let a caller name its own argument
+    (``L_over_lambda``, ``scale = 2 pi``: L_over_lambda = N/2).  Relative
+    tolerance 1e-12 on L/pi, as :func:`asymptotics._validate.check_commensurate`.
+    """
+    x = np.atleast_1d(np.asarray(L, dtype=float)) * scale / math.pi
+    N = np.round(x)
+    bad = (N < 1) | (np.abs(x - N) > 1e-12 * np.maximum(1.0, x)) | (N % 2 == 0)
+    if np.any(bad):
+        v = np.atleast_1d(np.asarray(L, dtype=float)).ravel()[np.flatnonzero(bad.ravel())[0]]
+        what = "N/2 with N odd (L = N pi" if scale != 1.0 else "N pi with N odd (a commensurate sheet"
+        raise ValueError(f"{name} must be {what}, N >= 1: the multiple-scale fold branch holds there), "
+                         f"got {name} = {fmt(v)}" + (f" (L/pi = {fmt(v / math.pi)})" if scale == 1.0 else ""))
+
+
 def _fold_delta_args(dom):
-    """``(Delta, L)`` as broadcast float64 arrays, Delta in [Delta_F, L), Delta_F = 4 pi^2/L."""
+    """``(Delta, L)`` as broadcast float64 arrays, Delta in [Delta_F, L), Delta_F = 4 pi^2/L, L = N pi, N odd."""
     L = checked("L", _as(dom, "L"), 0.0, None, lo_open=True)
-    D, L = np.broadcast_arrays(_as(dom, "Delta"), L)
+    check_fold_length(L)
+    D, L = np.broadcast_arrays(checked("Delta", _as(dom, "Delta")), L)
     check_delta_fold(D, L, 4 * np.pi**2 / L)
     return D, L
 
@@ -523,6 +587,32 @@ QUANTITIES = {
 }
 
 
+#: The keys each quantity's domain takes: (required, one of, optional).
+DOMAIN_KEYS = {
+    "periodic Delta/L(k)": (("k",), (), ()),
+    "periodic P(Delta/L)": (("delta",), (), ("L",)),
+    "fold P(m)": (("L",), ("m", "m1"), ()),
+    "fold Delta(m)": (("L",), ("m", "m1"), ()),
+    "Landau Delta G(m, tau)": (("tau",), ("m", "m1"), ()),
+    "fold P(Delta)": (("Delta", "L"), (), ()),
+}
+
+
+def _check_domain(quantity, domain):
+    if not isinstance(domain, dict):
+        raise ValueError(f"domain must be a dict of arrays keyed by the quantity's arguments, got {type(domain).__name__}")
+    req, one_of, opt = DOMAIN_KEYS[quantity]
+    valid = list(req) + list(one_of) + list(opt)
+    desc = " and ".join(f"{k!r}" for k in req) + (f" and one of {list(one_of)}" if one_of else "") + (
+        f" (optional {list(opt)})" if opt else "")
+    for key in domain:
+        if key not in valid:
+            raise ValueError(f"domain key {key!r} is not taken by {quantity!r}: its keys are {valid} ({desc})")
+    missing = [k for k in req if k not in domain]
+    if missing or (one_of and sum(k in domain for k in one_of) != 1):
+        raise ValueError(f"the domain of {quantity!r} must hold {desc}, got keys {sorted(domain)}")
+
+
 def dispatch(quantity: str, domain: dict, rtol: float) -> Choice:
     """Evaluate ``quantity`` on ``domain`` with the cheapest method whose error estimate is <= ``rtol``.
 
@@ -556,10 +646,12 @@ def dispatch(quantity: str, domain: dict, rtol: float) -> Choice:
     >>> c.method
     'series k^4'
     """
-    if quantity not in QUANTITIES:
+    if not isinstance(quantity, str) or quantity not in QUANTITIES:
         raise ValueError(f"quantity must be one of {sorted(QUANTITIES)}, got {quantity!r}")
-    if not (rtol > 0 and math.isfinite(rtol)):
-        raise ValueError(f"rtol must be a finite number > 0, got {rtol!r}")
+    if isinstance(rtol, (bool, np.bool_)) or not isinstance(rtol, (int, float, np.integer, np.floating)) or not (
+            rtol > 0 and math.isfinite(rtol)):
+        raise ValueError(f"rtol must be a finite number > 0, got {fmt(rtol)}")
+    _check_domain(quantity, domain)
     for name, method in QUANTITIES[quantity]:
         res = method(domain)
         if res is None:
@@ -573,4 +665,4 @@ def dispatch(quantity: str, domain: dict, rtol: float) -> Choice:
                        for x, v in zip(f, vals)):
                     vals = f
             return Choice(vals, name, est)
-    raise ValueError(f"no method reaches rtol = {rtol!r} for {quantity!r}")
+    raise ValueError(f"no method reaches rtol = {fmt(rtol)} for {quantity!r}")

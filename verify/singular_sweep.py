@@ -40,6 +40,8 @@ from pathlib import Path
 
 import mpmath
 
+from asymptotics._cli import Option
+
 from .references.singular import singular_points
 from .sweeps import sweep
 
@@ -57,6 +59,7 @@ __all__ = [
     "write_outputs",
     "add_parser",
     "main",
+    "OPTIONS",
 ]
 
 #: L/lambda = N/2, N = 5..41 (the issue's range).
@@ -363,10 +366,19 @@ def write_outputs(result, out_dir) -> dict:
 
 
 # --------------------------------------------------------------------------- command line
+#: The options with a range (:class:`asymptotics._cli.Option`): the ranges in ``--help``, their validation
+#: and the option names in error messages.
+OPTIONS = (Option("--workers", "workers", int, 1, help="worker processes of the pool, 1 for a serial run"),)
+
+
 def add_parser(subparsers):
     """Register the ``singular-sweep`` subcommand."""
-    p = subparsers.add_parser("singular-sweep", help="exact singular points over N = 5..41 and fits in lambda/L")
-    p.add_argument("--workers", type=int, default=2, help="process-pool workers (1: serial; default 2)")
+    p = subparsers.add_parser("singular-sweep", help="exact singular points over N = 5..41 and fits in lambda/L",
+                              description="The exact singular points of the periodic branch for L = N pi, "
+                                          "N = 5..41, and incommensurate lengths; fits of Delta L/lambda^2 and "
+                                          "(P - 2)/(lambda/L)^2 as series in (lambda/L)^2. Units: lengths over "
+                                          "lambda, P in units of (B rho g)^(1/2).")
+    OPTIONS[0].add_to(p, 2)
     p.add_argument("--out", default="report/singular", help="output folder (default report/singular)")
     p.add_argument("--quick", action="store_true", help="N = 5..21 odd only, no incommensurate or full lists")
     p.add_argument("--json", action="store_true", help="print the summary JSON")
@@ -378,8 +390,7 @@ def main(args) -> int:
     """Run the subcommand; 0 on success."""
     import concurrent.futures as cf
 
-    if args.workers < 1:
-        raise ValueError(f"workers must be an integer >= 1, got {args.workers!r}")
+    OPTIONS[0].check(args.workers)
     lengths = COMMENSURATE + INCOMMENSURATE
     full = FULL
     if args.quick:

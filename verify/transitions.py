@@ -21,38 +21,114 @@ For one length L/lambda:
 The mode n of the branch is :func:`verify.references.singular.mode_number`
 (N for L = N pi, else the P-minimising mode at the start), passed to the
 solver too, so that both routes follow the same branch.
+
+Output: lengths over lambda (Delta/lambda, s/lambda from the centre), P in
+units of (B rho g)^(1/2), energies per unit width in units of
+(B^3 rho g)^(1/4) (:data:`UNITS`).  The text output (:func:`format_text`)
+states them with a legend of its columns (:data:`LEGEND`); the JSON carries
+``units`` and ``legend`` entries, and the solver's fields (``solver``,
+``branches``, ``bvp_*``) only when the solver ran (``--branches`` >= 1).
+``paper_estimate`` is the paper's Delta_F = lambda^2/L, printed beside the
+exact points for comparison.  The options and their ranges are
+:data:`OPTIONS`, one table for ``--help``, the validation of
+:func:`transitions` and the option names in error messages.
 """
 
 from __future__ import annotations
 
 import json
 import math
+import textwrap
 import time
 
+from asymptotics._cli import Option
 
-__all__ = ["add_parser", "main", "transitions", "L_OVER_LAMBDA_RANGE"]
+from .references.singular import DELTA_OVER_L_MAX
+
+
+__all__ = ["add_parser", "main", "transitions", "format_text", "L_OVER_LAMBDA_RANGE", "OPTIONS", "UNITS", "LEGEND"]
 
 LAMBDA = 2 * math.pi
 #: Lengths the command accepts: the collocation grid has 36 points per wavelength (dense
 #: Jacobians of size ~ 108 L/lambda), so beyond 25 wavelengths a run takes many minutes.
 L_OVER_LAMBDA_RANGE = (1.0, 25.0)
 
+#: The options of the command and the parameters of :func:`transitions` they feed: one table for
+#: the validation of both, the ranges in ``--help`` and the option names in error messages.
+OPTIONS = (
+    Option("--L-over-lambda", "L_over_lambda", float, *L_OVER_LAMBDA_RANGE,
+           unit="the wrinkle wavelength lambda = 2 pi (B/(rho g))^(1/4)", help="sheet length L/lambda"),
+    Option("--Delta-over-L-max", "Delta_over_L_max", float, 0.0, DELTA_OVER_L_MAX, lo_open=True,
+           unit="the sheet length L", help="end of the exact scan in the confinement Delta/L"),
+    Option("--branches", "n_branches", int, 0,
+           help="number of singular points, from the first, at which the solver switches to the crossing branch"),
+    Option("--branch-steps", "branch_steps", int, 1, help="continuation steps along each crossing branch"),
+)
+
+#: Units of every number of the output (lengths in units of lambda/(2 pi) inside the toolkit).
+UNITS = {
+    "lengths": "Delta, s and deflections over lambda = 2 pi (B/(rho g))^(1/4), the wrinkle wavelength",
+    "Delta_over_L": "Delta over the sheet length L",
+    "P": "(B rho g)^(1/2)",
+    "energy": "per unit width of the sheet, in units of (B^3 rho g)^(1/4)",
+    "s": "arclength over lambda, measured from the centre of the sheet",
+    "k": "the modulus of Sec. III (dimensionless)",
+}
+
+#: The meaning of the columns of the text output and of the JSON fields.
+LEGEND = {
+    "n": "mode number of the periodic branch: its number of half-wavelengths "
+         "(N for L = N pi, else the mode minimising P at small Delta)",
+    "parity": "parity of the kernel mode dh about the centre s = 0",
+    "envelope": "parity of its envelope: even = the wrinkle's own symmetry (symmetric fold), odd = lopsided",
+    "digits": "digits on which the two precisions (dps and dps + extra digits) agree",
+    "index": "stability index at fixed Delta: the number of negative eigenvalues of the second variation "
+             "(0: stable)",
+    "Delta_F": "the paper's estimate Delta_F = lambda^2/L (Eq. Deltacc) of the wrinkle-to-fold transition, "
+               "not one of the exact points",
+}
+
+_JSON_LEGEND = {
+    "mode_n": LEGEND["n"],
+    "paper_estimate": LEGEND["Delta_F"],
+    "model": "the sheet model: its energy density, ends, length unit (python -m verify models)",
+    "onset": "the lowest loads P at which the flat state buckles (the characteristic determinant of the "
+             "linearised problem with the model's ends, certified at two precisions: digits), the parity of "
+             "the buckling mode's h, and the displacement Delta_over_lambda at which the flat state reaches "
+             "it (0 for an incompressible sheet)",
+    "singular_points": "the exact singular points of the periodic branch at fixed Delta (Sec. III), "
+                       "in increasing Delta: Delta_over_lambda, P (float) and Delta_over_lambda_exact, P_exact "
+                       "(decimal strings at dps + extra digits), k the modulus, kind 'branch' (a branch point: "
+                       "Delta is monotonic through it), index_change (+1: an eigenvalue turns negative as Delta "
+                       "grows, -1: one turns positive), bvp_Delta_over_lambda (the solver's own location of the "
+                       "point) and bvp_rel_diff (its relative distance) where the solver reached it",
+    "singular_points.parity": LEGEND["parity"],
+    "singular_points.envelope": LEGEND["envelope"],
+    "singular_points.digits": LEGEND["digits"],
+    "periodic_index": "the index of the periodic branch on each interval of Delta/lambda between the points "
+                      "(from, to: to is the end of the scan for the last one, null if not scanned beyond the last "
+                      "point); bvp_index: the solver's index at the middle of the interval, where it reached",
+    "periodic_index.index": LEGEND["index"],
+    "branches": "sampled points of the crossing branches: from_point (index into singular_points), direction "
+                "(+1 or -1, the two ways of leaving it), Delta_over_lambda, P, energy_minus_periodic (energy "
+                "minus that of the periodic branch at the same Delta), index, s_of_max_deflection and "
+                "max_deflection_over_lambda (where the largest deflection |h| sits, and its size); "
+                "error where a branch could not be followed",
+    "solver": "the float64 boundary-value solver (verify.bvp): chebyshev_degree of the collocation, "
+              "continued_to_Delta_over_lambda (the periodic line is continued up to there)",
+    "exact": "the exact route (verify.references.singular): dps and dps + extra, the two certification "
+             "precisions in decimal digits; scan: the determinant scan in k (evaluations, k_max, seconds, "
+             "scan_phase, dps_scan); small_delta: the flat-state spectrum as Delta -> 0, which starts the "
+             "index at 0 (lowest: eigenvalues sigma of the modes dh = sin(j pi (s + L/2)/L), j != n)",
+}
+
 
 def _validate(L_over_lambda, Delta_over_L_max, n_branches, branch_steps):
-    from asymptotics._validate import check_finite, check_interval
-
-    from .references.singular import DELTA_OVER_L_MAX
-
-    check_finite("L_over_lambda", L_over_lambda)
-    lo, hi = L_OVER_LAMBDA_RANGE
-    check_interval("L_over_lambda", L_over_lambda, lo, hi)
-    if Delta_over_L_max is not None:
-        check_finite("Delta_over_L_max", Delta_over_L_max)
-        check_interval("Delta_over_L_max", Delta_over_L_max, 0.0, DELTA_OVER_L_MAX, lo_open=True)
-    if isinstance(n_branches, bool) or not isinstance(n_branches, int) or n_branches < 0:
-        raise ValueError(f"n_branches must be an integer >= 0, got {n_branches!r}")
-    if isinstance(branch_steps, bool) or not isinstance(branch_steps, int) or branch_steps < 1:
-        raise ValueError(f"branch_steps must be an integer >= 1, got {branch_steps!r}")
+    values = {"L_over_lambda": L_over_lambda, "Delta_over_L_max": Delta_over_L_max,
+              "n_branches": n_branches, "branch_steps": branch_steps}
+    for o in OPTIONS:
+        if not (o.param == "Delta_over_L_max" and Delta_over_L_max is None):  # None: the default end
+            o.check(values[o.param])
 
 
 def transitions(
@@ -63,8 +139,15 @@ def transitions(
     n_branches: int = 2,
     branch_steps: int = 30,
     dps: int = 30,
+    sheet=None,
 ) -> dict:
     """The singular points, index intervals and crossing branches of the periodic branch.
+
+    ``sheet``: the model (default the paper's, ``fluid-hinged``).  The exact
+    route needs the model's exact periodic family and the fluid foundation's
+    linearisation about it: another model gets a ``ValueError`` saying so.  The
+    flat state's buckling loads (``onset``) come from
+    :func:`verify.references.onset.onset_loads`, for the model's own ends.
 
     Parameters
     ----------
@@ -87,7 +170,20 @@ def transitions(
     from .bvp.stability import index
     from .references.singular import singular_points
 
+    from asymptotics import model as M
+    from asymptotics import periodic as PB
+
+    from .models_cmd import describe
+    from .references.onset import onset_loads
+
+    sheet = M.FLUID_HINGED if sheet is None else sheet
     _validate(L_over_lambda, Delta_over_L_max, n_branches, branch_steps)
+    if sheet != M.FLUID_HINGED:
+        raise ValueError(f"model {sheet.name!r}: the exact singular points are computed about the Jacobi wrinkle "
+                         "with the fluid foundation's linearisation (verify.references.singular), which is the "
+                         "paper's model fluid-hinged only; the general route (a high-precision base state) is not "
+                         "built yet")
+    PB.derive(sheet)  # the exact periodic family: declared by the model and proved for it
     if Delta_over_L_max is None:
         Delta_over_L_max = 0.2 if L_over_lambda <= 6 else min(0.2, 1.4 / L_over_lambda**2)
     L = L_over_lambda * LAMBDA
@@ -172,63 +268,134 @@ def transitions(
                         "max_deflection_over_lambda": hmax / LAMBDA,
                     }
                 )
-    return {
+    t2, c2 = time.perf_counter(), time.process_time()
+    onset = [dict(o.as_dict(), Delta_over_lambda=0.0)  # incompressible: the flat state buckles at Delta = 0
+             for o in onset_loads(sheet, L_over_lambda=str(L_over_lambda), count=3)]
+    t3 = time.perf_counter()
+    small = dict(exact.small_delta)
+    small["lowest"] = [{"j": j, "sigma": sig} for j, sig in small["lowest"]]
+    res = {
+        "model": describe(sheet),
         "L_over_lambda": L_over_lambda,
+        "onset": onset,
         "mode_n": n,
         "commensurate": exact.branch.commensurate,
-        "chebyshev_degree": npts,
-        "Delta_F_over_lambda": 1.0 / L_over_lambda,
         "Delta_over_L_max": Delta_over_L_max,
+        "paper_estimate": {"Delta_F_over_lambda": 1.0 / L_over_lambda, "formula": "Delta_F = lambda^2/L (Eq. Deltacc)"},
         "singular_points": points,
         "periodic_index": intervals,
-        "branches": branches,
-        "exact": {"dps": exact.dps, "extra": exact.extra, "scan": exact.scan, "small_delta": exact.small_delta},
-        "timing": {"exact_wall_seconds": t1 - t0, "exact_cpu_seconds": c1 - c0,
-                   "solver_wall_seconds": time.perf_counter() - t1, "solver_cpu_seconds": time.process_time() - c1},
-        "units": "lengths over lambda; P in units of (B K^3)^(1/2); s measured from the centre",
     }
+    timing = {"exact_wall_seconds": t1 - t0, "exact_cpu_seconds": c1 - c0, "onset_wall_seconds": t3 - t2}
+    if g is not None:  # the solver ran (at least one branch point asked for)
+        res["branches"] = branches
+        res["solver"] = {"chebyshev_degree": npts, "continued_to_Delta_over_lambda": Delta_bvp / LAMBDA}
+        timing.update(solver_wall_seconds=t2 - t1, solver_cpu_seconds=c2 - c1)
+    res["exact"] = {"dps": exact.dps, "extra": exact.extra, "scan": exact.scan, "small_delta": small}
+    res["timing"] = timing
+    res["units"] = dict(UNITS)
+    res["legend"] = dict(_JSON_LEGEND)
+    return res
+
+
+def _wrap(text: str, indent: str) -> str:
+    return textwrap.fill(text, width=100, subsequent_indent=indent, break_on_hyphens=False)
+
+
+def format_text(res: dict) -> str:
+    """The text output of the command for a result of :func:`transitions`."""
+    out = []
+    L_over = res["L_over_lambda"]
+    L_text = f"L = {2 * L_over:g} pi, commensurate" if res["commensurate"] else "incommensurate: L/pi not an integer"
+    out.append(f"model {res['model']['name']}: {res['model']['description']}")
+    out.append(f"L/lambda = {L_over} ({L_text}); periodic branch of mode n = {res['mode_n']}")
+    out.append(_wrap("units: Delta/lambda, s/lambda (from the centre), with lambda = 2 pi (B/(rho g))^(1/4) the "
+                     "wrinkle wavelength; P in units of (B rho g)^(1/2); E per unit width in units of "
+                     "(B^3 rho g)^(1/4)", "       "))
+    out.append("columns:")
+    dig = LEGEND["digits"].replace("dps and dps + extra", f"{res['exact']['dps']} and "
+                                   f"{res['exact']['dps'] + res['exact']['extra']}")
+    for key, text in (("n", LEGEND["n"]), ("parity", LEGEND["parity"]), ("envelope", LEGEND["envelope"]),
+                      ("digits", dig), ("index", LEGEND["index"])):
+        out.append(_wrap(f"  {key:9s} {text}", " " * 12))
+    out.append("")
+    out.append("onset: the flat state buckles (at Delta = 0, the sheet being incompressible) at the loads")
+    out.append("  " + ", ".join(f"P = {o['P'][:16]} ({o['parity']} h, {o['digits']:.0f} digits)" for o in res["onset"]))
+    out.append("")
+    out.append(f"singular points of the periodic branch at fixed Delta, exact (Sec. III), "
+               f"Delta/L <= {res['Delta_over_L_max']:.4g}:")
+    solver = "solver" in res
+    out.append(f"  {'':5s}{'Delta/lambda':24s}  {'P':24s}  parity  envelope  digits"
+               + ("  solver Delta/lambda" if solver else ""))
+    for i, sp in enumerate(res["singular_points"]):
+        bvp = ""
+        if solver:
+            bvp = f"  {sp['bvp_Delta_over_lambda']:.10f}" if "bvp_Delta_over_lambda" in sp else "  (not reached)"
+        out.append(f"  {f'[{i}]':5s}{sp['Delta_over_lambda_exact'][:24]:24s}  {sp['P_exact'][:24]:24s}  "
+                   f"{sp['parity']:6s}  {sp['envelope']:8s}  {sp['digits']:6.0f}{bvp}")
+    pe = res["paper_estimate"]
+    out.append(f"  Delta_F/lambda = {pe['Delta_F_over_lambda']:.6f}, printed beside them, is the paper's estimate "
+               f"{pe['formula']},")
+    out.append("    not an exact point")
+    out.append("")
+    out.append("index of the periodic branch at fixed Delta, on each interval of Delta/lambda:")
+    out.append(f"  {'from .. to':24s}  index" + ("  solver index" if solver else ""))
+    for iv in res["periodic_index"]:
+        to = "..." if iv["to"] is None else f"{iv['to']:.6f}"
+        bvp = ""
+        if solver:
+            bvp = f"  {iv['bvp_index']:12d}" if "bvp_index" in iv else "  (not reached)"
+        out.append(f"  {iv['from']:.6f} .. {to:12s}  {iv['index']:5d}{bvp}")
+    out.append("")
+    if not solver:
+        out.append("crossing branches: none computed (the solver runs with --branches >= 1 when the scan has "
+                   "a singular point)")
+        return "\n".join(out)
+    out.append(f"crossing branches, from the solver (Chebyshev degree {res['solver']['chebyshev_degree']}), "
+               "sampled along each:")
+    out.append(_wrap("  (from: the singular point left; dir: +1 or -1, the two ways of leaving it; E - E_p: energy "
+                     "minus the periodic branch's at the same Delta; s_max: where the largest deflection sits)",
+                     "   "))
+    out.append(f"  {'from':5s} {'dir':>3s}  {'Delta/lambda':12s}  {'E - E_p':11s}  index  s_max/lambda")
+    for b in res["branches"]:
+        frm = f"[{b['from_point']}]"
+        if "error" in b:
+            d = f"{b['direction']:+3d}" if "direction" in b else "   "
+            out.append(f"  {frm:5s} {d}  failed: {b['error']}")
+            continue
+        out.append(f"  {frm:5s} {b['direction']:+3d}  {b['Delta_over_lambda']:<12.5f}  "
+                   f"{b['energy_minus_periodic']:+.4e}  {b['index']:5d}  {b['s_of_max_deflection']:+.3f}")
+    return "\n".join(out)
 
 
 def add_parser(subparsers):
     """Register the ``transitions`` subcommand."""
-    p = subparsers.add_parser("transitions", help="singular points and stability of the periodic branch")
-    p.add_argument("--L-over-lambda", type=float, default=3.5, help="sheet length in wavelengths (default 3.5)")
-    p.add_argument("--Delta-over-L-max", type=float, default=None,
-                   help="end of the exact scan (default 0.2 up to L/lambda = 6, else 1.4 (lambda/L)^2)")
-    p.add_argument("--branches", type=int, default=2, help="singular points at which to switch branch (default 2)")
-    p.add_argument("--branch-steps", type=int, default=30, help="continuation steps along each crossing branch (default 30)")
-    p.add_argument("--json", action="store_true", help="print JSON")
+    p = subparsers.add_parser("transitions", help="singular points and stability of the periodic branch",
+                              description="The exact singular points of the periodic branch at fixed Delta, its "
+                                          "stability index between them and the crossing branches from the solver. "
+                                          "Units: lengths over lambda, P in units of (B rho g)^(1/2).")
+    L, D, nb, steps = OPTIONS
+    L.add_to(p, 3.5)
+    D.add_to(p, None, default_text="0.2 up to L/lambda = 6, else 1.4 (lambda/L)^2")
+    nb.add_to(p, 2)
+    steps.add_to(p, 30)
+    p.add_argument("--model", default="fluid-hinged",
+                   help="the sheet model: a built-in name (python -m verify models) or a .toml file "
+                        "(default fluid-hinged; the exact route needs the paper's model)")
+    p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                   help="set a model parameter (repeatable)")
+    p.add_argument("--json", action="store_true", help="print JSON (self-describing: units and legend included)")
     return p
 
 
 def main(args) -> int:
     """Run the subcommand; 0 on success."""
+    from asymptotics import model_text
+
     from ._blas import single_blas_thread
 
+    sheet = model_text.resolve(args.model, model_text.parse_params(args.param))
     with single_blas_thread():  # the branch following factors many small matrices
-        res = transitions(args.L_over_lambda, getattr(args, "Delta_over_L_max", None),
-                          n_branches=getattr(args, "branches", 2), branch_steps=getattr(args, "branch_steps", 30))
-    if args.json:
-        print(json.dumps(res, indent=2))
-        return 0
-    print(f"L/lambda = {res['L_over_lambda']}, n = {res['mode_n']}, Delta_F/lambda = {res['Delta_F_over_lambda']:.6f}")
-    print(f"singular points of the periodic branch (fixed Delta, Delta/L <= {res['Delta_over_L_max']:.4g}):")
-    for i, sp in enumerate(res["singular_points"]):
-        bvp = f"  (solver {sp['bvp_Delta_over_lambda']:.10f})" if "bvp_Delta_over_lambda" in sp else ""
-        print(f"  [{i}] Delta/lambda = {sp['Delta_over_lambda_exact'][:24]}  P = {sp['P_exact'][:24]}  {sp['parity']:4s}"
-              f"  digits {sp['digits']:.0f}{bvp}")
-    print("index of the periodic branch at fixed Delta:")
-    for iv in res["periodic_index"]:
-        to = "..." if iv["to"] is None else f"{iv['to']:.6f}"
-        bvp = f"  (solver {iv['bvp_index']})" if "bvp_index" in iv else ""
-        print(f"  {iv['from']:.6f} .. {to}: {iv['index']}{bvp}")
-    print("crossing branches:")
-    for b in res["branches"]:
-        if "error" in b:
-            print(f"  from [{b['from_point']}] dir {b.get('direction', 0):+d}: {b['error']}")
-            continue
-        print(
-            f"  from [{b['from_point']}] dir {b['direction']:+d}: Delta/lambda = {b['Delta_over_lambda']:.5f}"
-            f"  E - E_p = {b['energy_minus_periodic']:+.4e}  index {b['index']}  s_max/lambda = {b['s_of_max_deflection']:+.3f}"
-        )
+        res = transitions(args.L_over_lambda, args.Delta_over_L_max, n_branches=args.n_branches,
+                          branch_steps=args.branch_steps, sheet=sheet)
+    print(json.dumps(res, indent=2) if args.json else format_text(res))
     return 0

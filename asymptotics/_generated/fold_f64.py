@@ -15,7 +15,7 @@ from asymptotics._validate import (  # noqa: F401
     check_commensurate, check_delta_below_L, check_delta_fold, check_finite, check_interval,
     check_positive_int, checked, checked_parameter,
 )
-from asymptotics.rewrites import fold_m_m1_of_tau, newton_periodic_m  # noqa: F401
+from asymptotics.kernels import fold_m_m1_of_tau, landau_w_q, newton_periodic_m  # noqa: F401
 
 __all__ = ['fold_P_of_m', 'fold_delta_of_m', 'fold_xi_of_m', 'fold_profile_of_m', 'fold_m_m1_of_delta']
 

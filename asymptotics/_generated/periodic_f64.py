@@ -15,7 +15,7 @@ from asymptotics._validate import (  # noqa: F401
     check_commensurate, check_delta_below_L, check_delta_fold, check_finite, check_interval,
     check_positive_int, checked, checked_parameter,
 )
-from asymptotics.rewrites import fold_m_m1_of_tau, newton_periodic_m  # noqa: F401
+from asymptotics.kernels import fold_m_m1_of_tau, landau_w_q, newton_periodic_m  # noqa: F401
 
 __all__ = ['periodic_P_of_k', 'periodic_P_commensurate_of_k', 'periodic_two_minus_P_commensurate_of_k', 'periodic_delta_over_L_of_k', 'periodic_delta_of_k', 'periodic_amplitude_of_k', 'periodic_profile_of_k', 'periodic_k_of_delta']
 

@@ -13,7 +13,7 @@ from asymptotics._validate import (  # noqa: F401
     check_commensurate, check_delta_below_L, check_delta_fold, check_finite, check_interval,
     check_positive_int, checked, checked_parameter,
 )
-from asymptotics.rewrites import fold_m_m1_of_tau, newton_periodic_m  # noqa: F401
+from asymptotics.kernels import fold_m_m1_of_tau, landau_w_q, newton_periodic_m  # noqa: F401
 
 __all__ = ['periodic_delta_over_L_series_k2', 'periodic_P_commensurate_series_k2', 'periodic_delta_over_L_series_k4', 'periodic_P_commensurate_series_k4', 'periodic_delta_over_L_series_k6', 'periodic_P_commensurate_series_k6', 'periodic_delta_over_L_series_k8', 'periodic_P_commensurate_series_k8', 'periodic_delta_over_L_series_k10', 'periodic_P_commensurate_series_k10', 'periodic_P_commensurate_series_delta1', 'periodic_P_commensurate_series_delta2', 'periodic_P_commensurate_series_delta3', 'periodic_P_commensurate_series_delta4', 'periodic_P_commensurate_series_delta5', 'periodic_P_commensurate_series_delta6', 'periodic_P_commensurate_series_delta7', 'periodic_P_commensurate_series_delta8', 'fold_delta_series_m2', 'fold_P_series_m2', 'fold_delta_series_m3', 'fold_P_series_m3', 'fold_delta_series_m4', 'fold_P_series_m4', 'fold_delta_series_m6', 'fold_P_series_m6', 'fold_delta_series_m8', 'fold_P_series_m8', 'fold_P_of_delta_series_t1', 'fold_P_of_delta_series_t2', 'fold_P_of_delta_series_t3']
 

@@ -822,26 +822,56 @@ def _symmetrised(pr, x):
     return pr.lift(pr.restrict(x))
 
 
-def newton(g: Grid, x0, Delta: float, *, tol: float = 1e-7, maxiter: int = 30, symmetry: str | None = None) -> Solution:
+def newton(g: Grid, x0, Delta: float, *, tol: float = 1e-7, maxiter: int = 30, symmetry: str | None = None,
+           res_tol: float | None = None) -> Solution:
     """Newton's method on F(x; Delta) = 0 from x0, in the full space or in a symmetry class.
 
     Once the update falls below ``tol`` (max norm, relative to 1 + |x|) one
     more step is taken and the iteration stops: at the quadratic rate that
     step is already at round-off, and further steps only wander at the
     round-off level of D^2 (~ N^4 eps), which is why no tighter test is used.
+
+    Next to a singular point of the fixed-Delta problem (a fold in Delta, a
+    branch point) that update test can never pass: the updates are the
+    residual's round-off times the condition number of F_x (measured 3e14 at
+    the end of a fold branch, L/lambda = 5.5), so they wander at 1e-6..1e-5
+    while the residual sits at the round-off floor.  The state then solves
+    the discrete equations as well as float64 allows, and more steps cannot
+    improve it.  Such a stall is convergence by the criterion that the
+    continuation's corrector already uses
+    (:func:`verify.bvp.continuation.corrector`): the residual at or below
+    ``res_tol``, 5 times the grid's floor ``g.floor``.  It is taken when the
+    residual has stayed there for three consecutive iterates without the
+    update test passing, or when ``maxiter`` runs out after the residual
+    reached it; the iterate of smallest residual is returned.  An iteration
+    that the update test ends returns the same state as before.
     The residual norms are recorded (their decrease shows the rate).
-    Raises ``RuntimeError`` if it does not converge in ``maxiter`` steps.
+    Raises ``RuntimeError`` if neither test is met in ``maxiter`` steps.
     """
     validate(L=g.L, Delta=Delta)
+    if res_tol is None:
+        res_tol = 5 * g.floor
     pr = Problem(g, symmetry)
     z = pr.restrict(x0)
     hist = []
     close = False
+    best, stalled = None, 0
     for it in range(1, maxiter + 1):
         F = pr.residual(z, Delta)
         hist.append(float(np.max(np.abs(F))))
         if not np.all(np.isfinite(F)):
             break
+        # A residual at the round-off floor cannot be reduced by any solver in float64: the state is converged
+        # even when ill-conditioning keeps the updates large (next to a singular point).  it > 1: at least one
+        # step taken, as in the corrector.
+        if it > 1 and hist[-1] <= res_tol:
+            if best is None or hist[-1] < best[0]:
+                best = (hist[-1], z.copy(), it - 1)
+            stalled += 1
+            if stalled >= 3 and not close:
+                return Solution(g, pr.lift(best[1]), float(Delta), best[2], hist, symmetry)
+        else:
+            stalled = 0
         dz = Factor(pr.jacobian(z)).solve(F)
         if not np.all(np.isfinite(dz)):
             break
@@ -850,7 +880,10 @@ def newton(g: Grid, x0, Delta: float, *, tol: float = 1e-7, maxiter: int = 30, s
             hist.append(float(np.max(np.abs(pr.residual(z, Delta)))))
             return Solution(g, pr.lift(z), float(Delta), it, hist, symmetry)
         close = np.max(np.abs(dz)) <= tol * (1.0 + np.max(np.abs(z)))
-    raise RuntimeError(f"Newton did not converge at Delta = {Delta!r} (residuals {hist[-3:]})")
+    if best is not None:
+        return Solution(g, pr.lift(best[1]), float(Delta), best[2], hist, symmetry)
+    raise RuntimeError(f"Newton did not converge at Delta = {Delta!r} (residuals {hist[-3:]}; neither the update "
+                       f"test nor the residual floor {res_tol:.1e} = 5 g.floor was met)")
 
 
 def newton_bordered(g: Grid, x0, Delta: float, u, v, *, tol: float = 1e-9, maxiter: int = 30, symmetry=None):
@@ -932,7 +965,7 @@ def solve(L: float, Delta: float, N: int = 200, n: int | None = None, guess=None
     N : int
         Polynomial degree (of each element).
     n : int, optional
-        Mode of the periodic start (default: the one minimising P).
+        Mode of the periodic start (default: :func:`asymptotics.wrinkle.primary_mode`).
     guess : array_like, optional
         A start vector [phi, h, Q, P] on this grid.
     elements : int, optional

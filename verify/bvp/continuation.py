@@ -309,7 +309,9 @@ def continue_branch(
     iterations), halved on failure or after a hard one (> 6).  With ``anti``
     (and a symmetry class) the symmetry-breaking points along the branch are
     located too.  ``stop(solution)`` may return a string to end the branch
-    (the point is kept).
+    (the point is kept).  ``progress`` shows a bar over the steps, with
+    Delta/lambda; a branch that ends before ``max_steps`` closes it at its
+    real count.
     """
     g = sol.g
     pr = Problem(g, sol.symmetry)
@@ -339,7 +341,8 @@ def continue_branch(
     if progress:
         from tqdm.auto import tqdm
 
-        bar = tqdm(total=max_steps, desc=f"continuation L/lambda={g.L / (2 * np.pi):.4g}", leave=False)
+        # the total is the step limit; a branch that ends earlier closes its bar at its real count (below)
+        bar = tqdm(total=max_steps, desc=f"continuation L/lambda={g.L / (2 * np.pi):.4g}", leave=False, unit="step")
     last_fail = ""
     try:
         for _ in range(max_steps):
@@ -377,7 +380,7 @@ def continue_branch(
             pts.append(Point(full(y), float(y[-1]), float(pr.lift(y[:-1])[-1]), sgn, g, sol.symmetry, asg))
             if bar is not None:
                 bar.update()
-                bar.set_postfix(Delta=f"{y[-1]:.5g}")
+                bar.set_postfix_str(f"Delta/lambda={y[-1] / (2 * np.pi):.5g}")
             if not (lo <= y[-1] <= Delta_max):
                 pts.stopped = f"Delta left [{lo!r}, {Delta_max!r}]"
                 break
@@ -392,6 +395,9 @@ def continue_branch(
                 ds = max(ds / 2, ds_min)
     finally:
         if bar is not None:
+            if bar.n < bar.total:  # ended before the step limit: the bar says n/n, not 20/400
+                bar.total = bar.n
+                bar.set_postfix_str(f"Delta/lambda={y[-1] / (2 * np.pi):.5g}, {pts.stopped}")
             bar.close()
     # a class point and a symmetry-breaking point found in one step: order them along the branch
     sings.sort(key=lambda s_: order[id(s_)])

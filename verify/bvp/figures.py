@@ -54,7 +54,7 @@ import numpy as np
 from scipy.optimize import brentq
 
 from asymptotics._validate import check_interval
-from asymptotics.wrinkle import optimal_mode, periodic_state
+from asymptotics.wrinkle import periodic_state, primary_mode
 
 from . import continuation as C
 from .collocation import (
@@ -106,11 +106,12 @@ def _check_L_over_lambda(L_over_lambda, lo=1.0):
 def periodic_mode(L: float) -> tuple[int, str]:
     """(n, symmetry class) of the periodic branch born at onset for length L.
 
-    n = the P-minimising mode at vanishing amplitude (n = N for L = N pi);
-    the class is 'even' (symmetric profile) for n odd, 'odd' for n even.
+    n = :func:`asymptotics.wrinkle.primary_mode` (the P-minimising mode at
+    vanishing amplitude, n = N for L = N pi); the class is 'even'
+    (symmetric profile) for n odd, 'odd' for n even.
     """
     validate(L=L)
-    n = optimal_mode(1e-8, L)
+    n = primary_mode(L)
     return n, ("even" if n % 2 else "odd")
 
 

@@ -11,10 +11,9 @@ routes that share nothing with the closed forms:
 * :func:`bcm_root` - the root m of Eq. (bcm) by ``mpmath.findroot``;
 * numerical differentiation (``mpmath.diff``) for the amplitude equation.
 
-The order-eps^4 density is an input: the engine's
-(:func:`asymptotics.landau.density_from_engine`) when it imports, else the
-density that the paper's own G_W = L eps^4/4 implies with the printed ratios
-of Eq. (energy4) (flagged in the evidence).
+The order-eps^4 density is the engine's
+(:func:`asymptotics.multiscale.envelope_density`); if the engine cannot
+derive it, the checks fail with its error (no printed coefficients stand in).
 """
 
 from __future__ import annotations
@@ -39,9 +38,6 @@ _r = sp.Symbol("r", positive=True)  # x^(1/2), the symbol of asymptotics.landau'
 
 #: Eq. (energy4) as printed: G_1 = 1/2 int (H'^2 - H^4/16 + H^2/4) ds.
 PRINTED_DENSITY = Density(sp.Rational(1, 2), sp.Rational(1, 8), sp.Rational(1, 32))
-#: The printed ratios with the prefactor that the paper's G_W = L eps^4/4 requires
-#: (b^2/(4c) = 1/4); used only when the engine does not provide the density.
-IMPLIED_DENSITY = Density(sp.Integer(1), sp.Rational(1, 4), sp.Rational(1, 16))
 
 
 # --- transcriptions of the paper's printed statements -------------------------
@@ -119,11 +115,9 @@ def corrected_second_order():
 
 # --- the density and the numeric references ------------------------------------
 def density():
-    """(Density, source) for the Landau checks: the engine's, else the implied one."""
-    got = LD.density_from_engine()
-    if got is not None:
-        return got
-    return IMPLIED_DENSITY, "assumed: printed ratios of Eq. (energy4) with the prefactor implied by G_W = L eps^4/4 (engine unavailable)"
+    """(Density, source) for the Landau checks: the engine's (an engine failure fails the check)."""
+    d = LD.envelope_density()
+    return d, d.source
 
 
 def landau_quadrature(mv, tv, dens: Density, norm=32, dps=30):
@@ -387,7 +381,7 @@ def _landau(ctx, paper):
 @claim("mtau", SEC_L, "m ~ 8 [(tau - tau_F)/(3 tau_F)]^(1/2)", paper=paper_mtau, mutation=perturb())
 def _mtau(ctx, paper):
     dens, src = density()
-    tF = LD.tau_F
+    tF = LD.tau_critical()
     from_bcm = LD.m_of_tau_series(3)
     from_landau4 = LD.landau_minimiser_series(dens, 4, 2)
     from_landau6 = LD.landau_minimiser_series(dens, 6, 3)

@@ -25,31 +25,24 @@ Stages, each with its input and output:
 
 Fields of a scene (the same in a user's file)
 ---------------------------------------------
-==================  ==========================================================
-``figure``          required; the figure kind, one of :data:`FIGURES`
-                    (``"fig02"`` ... ``"fig10"``): it fixes the x variable
-                    and which quantities can be drawn
-``quantities``      required; a non-empty list of the figure's quantities
-``x_range``         required; ``[lo, hi]`` of the figure's x variable, inside
-                    the figure's domain (which may depend on L)
-``L_over_lambda``   the sheet lengths L/lambda (a number or a list); or
-                    ``L`` instead, in units of lambda/(2 pi).  Figures drawn
-                    against L/lambda (5, 10) take none
-``tolerance``       required; the relative error allowed for the curves the
-                    toolkit computes, in [floor of the figure, 0.1]
-``name``            letters, digits, ``_ . -`` (the output file names);
-                    default: the file's stem
-``title``           text
-``description``     text
-``snapshots``       Delta/lambda of the profiles (Figs. 2, 3, 9), inside x_range
-``points``          points per curve, integer in [10, 5000] (default 200)
-``numerics``        bool (default true): solve the full problem where the
-                    figure has numerical points
-``paper_version``   bool (default true): draw the paper's version beside the
-                    corrected one
-``budget_s``        the time budget in seconds (reported against the
-                    measured time; never enforced)
-==================  ==========================================================
+One schema, :data:`FIELDS`, lists the fields with their types, defaults and
+valid values; :func:`validate` checks them against it and against the figure
+kind's :class:`FigureSpec` (domain, quantities, lengths, tolerance floor), and
+:func:`scene_format` writes both out for ``python -m verify scene --help`` and
+the README (``python -m verify scene --schema README.md``).  Every text the
+file gives that matplotlib typesets (``title``, ``xlabel``) is typeset once on
+a tiny Agg canvas during validation, so that bad mathtext fails before any
+computation, naming the field.
+
+A curve that cannot be computed (Newton or branch switching fails, a
+continuation gives up) fails the run with :class:`CurveError` naming the
+curve, unless the scene sets ``allow_missing = true``: then the curve is
+dropped and a note says which and why (printed, under the figure, in the
+CSV).
+
+The registry :data:`FIGURES` is filled on first use (it imports
+:mod:`.builtin`, whose numerical imports are deferred to the computations):
+``import verify.scenes; verify.scenes.FIGURES`` lists the built-in figures.
 
 Units: lengths in units of lambda/(2 pi), so lambda = 2 pi (as everywhere in
 the toolkit); P is the load in units of (B rho g)^(1/2).
@@ -59,14 +52,19 @@ from __future__ import annotations
 
 import math
 import re
-from dataclasses import dataclass, field
+from dataclasses import MISSING, dataclass, field, fields as _dc_fields
 from typing import Callable
 
 import numpy as np
 
+from ._compute import CurveError  # _compute imports only numpy at module level
+
 __all__ = [
     "Curve",
+    "CurveError",
+    "FIELDS",
     "FIGURES",
+    "Field",
     "FigureSpec",
     "Panel",
     "Result",
@@ -75,12 +73,11 @@ __all__ = [
     "get",
     "names",
     "run",
+    "scene_format",
     "validate",
 ]
 
 LAMBDA = 2 * math.pi
-
-_NAME = re.compile(r"^[A-Za-z0-9_.-]{1,64}$")
 
 
 @dataclass(frozen=True)
@@ -100,6 +97,8 @@ class Scene:
     numerics: bool = True
     paper_version: bool = True
     budget_s: float = 60.0
+    xlabel: str = ""
+    allow_missing: bool = False
 
 
 @dataclass(frozen=True)
@@ -119,7 +118,9 @@ class FigureSpec:
     builder: Callable
 
 
-FIGURES: dict[str, FigureSpec] = {}
+# Filled by the figure() decorators of .builtin; read it through _figures() (or the module attribute
+# FIGURES, see __getattr__ at the end), which imports .builtin first.
+_FIGURES: dict[str, FigureSpec] = {}
 _BUILTIN: dict[str, dict] = {}
 
 
@@ -128,7 +129,7 @@ def figure(key, *, caption, x, quantities, x_domain, lengths="odd", max_lengths=
     """Register the builder of a figure kind (decorator)."""
 
     def deco(fn):
-        FIGURES[key] = FigureSpec(key, caption, x, tuple(quantities), x_domain, lengths, max_lengths, snapshots,
+        _FIGURES[key] = FigureSpec(key, caption, x, tuple(quantities), x_domain, lengths, max_lengths, snapshots,
                                   tolerance_floor, floor_reason, fn)
         return fn
 
@@ -197,10 +198,112 @@ class Result:
         raise KeyError(f"no curve {cid!r} in scene {self.scene.name!r}; curves: {[c.id for c in self.curves]}")
 
 
-# --------------------------------------------------------------------------- validation
-_FIELDS = ("name", "figure", "quantities", "x_range", "L_over_lambda", "L", "tolerance", "title", "description",
-           "snapshots", "points", "numerics", "paper_version", "budget_s")
-_REQUIRED = ("figure", "quantities", "x_range", "tolerance")
+# --------------------------------------------------------------------------- the schema
+# Bounds used by validate() and written out by scene_format(): one place for both.
+TOLERANCE_MAX = 0.1
+POINTS_RANGE = (10, 5000)
+MAX_SNAPSHOTS = 8
+NAME_RULE = "1-64 letters, digits, '_', '.', '-'"
+_NAME = re.compile(r"^[A-Za-z0-9_.-]{1,64}$")
+_REQUIRED_MARK = "required"
+
+
+@dataclass(frozen=True)
+class Field:
+    """One field of a scene file: its key, its type as the file writes it, its valid values and meaning.
+
+    ``default`` is ``"required"`` for a required field; otherwise it is read
+    from :class:`Scene`'s own default (or given as text where the default is
+    not a constant, e.g. the name).
+    """
+
+    key: str
+    type: str
+    valid: str
+    doc: str
+    required: bool = False
+    default_text: str | None = None
+    typeset: bool = False  # matplotlib typesets the text: validated by typesetting it
+
+    @property
+    def default(self) -> str:
+        if self.required:
+            return _REQUIRED_MARK
+        if self.default_text is not None:
+            return self.default_text
+        d = {f.name: f.default for f in _dc_fields(Scene) if f.default is not MISSING}
+        v = d.get(self.key)
+        if isinstance(v, bool):
+            return "true" if v else "false"
+        if v in ("", ()):
+            return "none"
+        return f"{v:g}" if isinstance(v, float) else str(v)
+
+
+FIELDS: tuple = (
+    Field("figure", "string", "one of the figure kinds below", "the figure kind: it fixes the x variable, the "
+          "quantities that can be drawn and the domain", required=True),
+    Field("quantities", "string or list of strings", "distinct quantities of the figure (below)",
+          "what to draw", required=True),
+    Field("x_range", "[number, number]", "lo < hi, finite, inside the figure's x domain (below; it may depend on L)",
+          "the range of the figure's x variable", required=True),
+    Field("tolerance", "number", f"in [the figure's floor (below), {TOLERANCE_MAX:g}]",
+          "the relative error allowed for the curves the toolkit computes; each curve gets the cheapest model "
+          "that meets it", required=True),
+    Field("L_over_lambda", "number or list of numbers", "each > 0 and finite; N/2 with N an odd integer >= 3 "
+          "(1.5, 2.5, 3.5, ...) for the figures marked 'odd'; 1 to the figure's maximum of lengths, distinct",
+          "the sheet lengths L/lambda; required by the figures drawn at given lengths, refused by those drawn "
+          "against L/lambda", default_text="none"),
+    Field("L", "number or list of numbers", "as L_over_lambda, in units of lambda/(2 pi) (L = 2 pi L/lambda); "
+          "not together with L_over_lambda", "the sheet lengths in the toolkit's units", default_text="none"),
+    Field("name", "string", NAME_RULE, "the output file names NAME.png, NAME.csv",
+          default_text="the file's stem"),
+    Field("title", "string", "text that matplotlib can typeset: math between $...$ must parse (write \\$ for a "
+          "dollar sign)", "the figure's title", typeset=True),
+    Field("xlabel", "string", "as title", "the x-axis label of the panels drawn against the figure's x variable "
+          "(default: the figure's own)", typeset=True),
+    Field("description", "string", "any text (not drawn)", "a description, for the file's reader"),
+    Field("snapshots", "number or list of numbers", f"1 to {MAX_SNAPSHOTS} distinct Delta/lambda values inside "
+          "x_range; only for the profile figures (marked 'snapshots')", "where the profiles are drawn",
+          default_text="4 values evenly inside x_range"),
+    Field("points", "integer", f"in [{POINTS_RANGE[0]}, {POINTS_RANGE[1]}]", "points per curve"),
+    Field("numerics", "boolean", "true or false", "solve the full problem where the figure has numerical points"),
+    Field("paper_version", "boolean", "true or false", "draw the paper's version beside the corrected one"),
+    Field("allow_missing", "boolean", "true or false", "false: a curve that cannot be computed fails the command "
+          "(exit status 1, naming the curve and why); true: it is dropped, and a note says which and why "
+          "(printed, under the figure, in the CSV)"),
+    Field("budget_s", "number", "> 0", "the time budget in seconds (reported against the measured time; never "
+          "enforced)"),
+)
+_FIELDS = tuple(f.key for f in FIELDS)
+_REQUIRED = tuple(f.key for f in FIELDS if f.required)
+_TYPESET = tuple(f.key for f in FIELDS if f.typeset)
+
+# What each figure's quantities are (the registry gives their names; tests check that each is described).
+QUANTITY_DOC: dict = {
+    ("fig02", "h"): "profiles h/lambda against x/lambda at the snapshots: the exact periodic solution (paper's sign "
+                    "and derived sign) and the full problem",
+    ("fig02", "P"): "the load P against Delta/lambda: the exact periodic branch, its odd and even singular points, "
+                    "the lopsided and symmetric-fold branches of the full problem",
+    ("fig03", "h"): "localized profiles h/lambda against s/lambda at the snapshots: multiple scales (Eq. "
+                    "localized-profile) and the full problem's symmetric and lopsided folds",
+    ("fig04", "P"): "the load P against Delta/lambda: wrinkles (exact), fold (multiple scales or full problem), "
+                    "numerics, infinite sheet, the odd and even points",
+    ("fig05", "Delta_F"): "the wrinkle-fold line Delta/lambda against L/lambda: leading and next order, the odd "
+                          "(lopsided) line, the full problem's even and odd points",
+    ("fig05", "P_F"): "the same in the load-length plane: P against L/lambda",
+    ("fig06", "P"): "the load P against Delta/L for each length: wrinkles, fold, fold bifurcation and odd point",
+    ("fig06", "A"): "amplitudes A/lambda (wrinkles), A0/lambda and A1/lambda (fold) against Delta/L",
+    ("fig07", "A0"): "the fold amplitude A0/lambda = |h(0)|/lambda against Delta/lambda, and the infinite sheet's",
+    ("fig07", "A1"): "the fold amplitude A1/lambda = |h(pi)|/lambda against Delta/lambda, and the infinite sheet's",
+    ("fig08", "h_ratio"): "h(+-L/2)/h(0) of the exact symmetric solution of App. A against Delta/lambda (signed and "
+                          "absolute), the dots at Delta_F",
+    ("fig09", "h"): "profiles h/lambda against x/lambda at the snapshots: the exact localized solution (App. A) "
+                    "and the full problem",
+    ("fig09", "P"): "the load P against Delta/lambda, as for fig02",
+    ("fig10", "delta_Delta"): "delta_Delta of Eq. (def-delta) against L/lambda, and its asymptotics",
+    ("fig10", "delta_P"): "delta_P of Eq. (def-delta) against L/lambda, and its asymptotics",
+}
 
 
 def _real(field_name, v, where):
@@ -229,13 +332,42 @@ def _text(field_name, v, where):
     return v
 
 
+def _typesets(field_name, text, where):
+    """``ValueError`` naming the field if matplotlib cannot typeset ``text``.
+
+    The text is drawn on a 1 x 1 inch Agg canvas, the route :mod:`.render`
+    takes for titles and labels (mathtext between unescaped ``$`` pairs, or
+    TeX if ``text.usetex`` is set), so that any text the figure could not
+    draw fails here, before the computation.  Text without ``$`` is drawn as
+    it is (unless usetex is on), so only such text is typeset here (~0.3 s
+    for importing matplotlib, ~10 ms per text).
+    """
+    import matplotlib
+
+    if "$" not in text and not matplotlib.rcParams["text.usetex"]:
+        return
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(1, 1), dpi=20)
+    FigureCanvasAgg(fig)
+    fig.text(0.0, 0.5, text)
+    try:
+        fig.canvas.draw()
+    except (ValueError, RuntimeError) as exc:  # mathtext's parse errors; usetex's LaTeX failures
+        lines = [ln.strip() for ln in str(exc).splitlines() if ln.strip()]
+        why = lines[-1] if lines else type(exc).__name__
+        raise ValueError(f"{where}: field '{field_name}' cannot be typeset by matplotlib: {why} (in {text!r}; math "
+                         "goes between $...$ in mathtext syntax, a literal dollar sign is \\$)") from None
+
+
 def validate(fields: dict, where: str = "scene") -> Scene:
     """A :class:`Scene` from a mapping of fields, or ``ValueError`` naming the field and its valid values.
 
     Parameters
     ----------
     fields : dict
-        The fields listed in the module docstring.
+        The fields of :data:`FIELDS` (see :func:`scene_format`).
     where : str
         Where the fields came from (a file name), for the messages.
 
@@ -251,7 +383,7 @@ def validate(fields: dict, where: str = "scene") -> Scene:
     ...
     ValueError: scene: field 'L_over_lambda' must be > 0, got -1.0
     """
-    _load()
+    figures = _figures()
     if not isinstance(fields, dict):
         raise ValueError(f"{where}: a scene is a table of fields, got {type(fields).__name__}")
     unknown = sorted(set(fields) - set(_FIELDS))
@@ -261,15 +393,22 @@ def validate(fields: dict, where: str = "scene") -> Scene:
     if missing:
         raise ValueError(f"{where}: missing required field(s) {missing}")
     fig = fields["figure"]
-    if fig not in FIGURES:
-        raise ValueError(f"{where}: field 'figure' must be one of {sorted(FIGURES)}, got {fig!r}")
-    spec = FIGURES[fig]
+    if fig not in figures:
+        raise ValueError(f"{where}: field 'figure' must be one of {sorted(figures)}, got {fig!r}")
+    spec = figures[fig]
     out: dict = {"figure": fig}
 
     name = fields.get("name", fig)
     if not isinstance(name, str) or not _NAME.match(name):
-        raise ValueError(f"{where}: field 'name' must be 1-64 letters, digits, '_', '.', '-', got {name!r}")
+        raise ValueError(f"{where}: field 'name' must be {NAME_RULE}, got {name!r}")
     out["name"] = name
+
+    # the texts first: a bad title fails before anything else is worked out
+    for t in ("title", "xlabel", "description"):
+        if t in fields:
+            out[t] = _text(t, fields[t], where)
+            if t in _TYPESET:
+                _typesets(t, out[t], where)
 
     q = fields["quantities"]
     q = [q] if isinstance(q, str) else q
@@ -282,12 +421,12 @@ def validate(fields: dict, where: str = "scene") -> Scene:
     out["quantities"] = tuple(q)
 
     tol = _real("tolerance", fields["tolerance"], where)
-    if not (spec.tolerance_floor <= tol <= 0.1):
+    if not (spec.tolerance_floor <= tol <= TOLERANCE_MAX):
         if tol <= 0:
-            raise ValueError(f"{where}: field 'tolerance' must be > 0 (valid range [{spec.tolerance_floor:g}, 0.1] "
-                             f"for {fig}), got {tol!r}")
-        raise ValueError(f"{where}: field 'tolerance' must lie in [{spec.tolerance_floor:g}, 0.1] for {fig} "
-                         f"({spec.floor_reason}), got {tol!r}")
+            raise ValueError(f"{where}: field 'tolerance' must be > 0 (valid range [{spec.tolerance_floor:g}, "
+                             f"{TOLERANCE_MAX:g}] for {fig}), got {tol!r}")
+        raise ValueError(f"{where}: field 'tolerance' must lie in [{spec.tolerance_floor:g}, {TOLERANCE_MAX:g}] for "
+                         f"{fig} ({spec.floor_reason}), got {tol!r}")
     out["tolerance"] = tol
 
     if "L" in fields and "L_over_lambda" in fields:
@@ -332,32 +471,108 @@ def validate(fields: dict, where: str = "scene") -> Scene:
     if "snapshots" in fields:
         if not spec.snapshots:
             raise ValueError(f"{where}: field 'snapshots' applies to the profile figures "
-                             f"{sorted(k for k, s in FIGURES.items() if s.snapshots)}, not {fig}")
+                             f"{sorted(k for k, s in figures.items() if s.snapshots)}, not {fig}")
         snaps = _reals("snapshots", fields["snapshots"], where)
-        if not (1 <= len(snaps) <= 8) or any(not (lo <= v <= hi) for v in snaps) or len(set(snaps)) != len(snaps):
-            raise ValueError(f"{where}: field 'snapshots' takes 1 to 8 distinct Delta/lambda values in x_range "
-                             f"[{lo:g}, {hi:g}], got {list(snaps)!r}")
+        if (not (1 <= len(snaps) <= MAX_SNAPSHOTS) or any(not (lo <= v <= hi) for v in snaps)
+                or len(set(snaps)) != len(snaps)):
+            raise ValueError(f"{where}: field 'snapshots' takes 1 to {MAX_SNAPSHOTS} distinct Delta/lambda values in "
+                             f"x_range [{lo:g}, {hi:g}], got {list(snaps)!r}")
         out["snapshots"] = tuple(sorted(snaps))
     elif spec.snapshots:
         out["snapshots"] = tuple(float(v) for v in np.linspace(lo, hi, 5)[1:])
 
     if "points" in fields:
         p = fields["points"]
-        if isinstance(p, bool) or not isinstance(p, int) or not (10 <= p <= 5000):
-            raise ValueError(f"{where}: field 'points' must be an integer in [10, 5000], got {p!r}")
+        if isinstance(p, bool) or not isinstance(p, int) or not (POINTS_RANGE[0] <= p <= POINTS_RANGE[1]):
+            raise ValueError(f"{where}: field 'points' must be an integer in [{POINTS_RANGE[0]}, {POINTS_RANGE[1]}], "
+                             f"got {p!r}")
         out["points"] = p
-    for b in ("numerics", "paper_version"):
+    for b in ("numerics", "paper_version", "allow_missing"):
         if b in fields:
             out[b] = _boolean(b, fields[b], where)
-    for t in ("title", "description"):
-        if t in fields:
-            out[t] = _text(t, fields[t], where)
     if "budget_s" in fields:
         bs = _real("budget_s", fields["budget_s"], where)
         if bs <= 0:
             raise ValueError(f"{where}: field 'budget_s' must be > 0 seconds, got {bs!r}")
         out["budget_s"] = bs
     return Scene(**out)
+
+
+# --------------------------------------------------------------------------- the format, written out
+_EXAMPLE = """\
+# my_scene.toml
+figure = "fig04"
+quantities = ["P"]
+x_range = [0.0, 0.25]
+L_over_lambda = 7.5
+tolerance = 1e-3
+numerics = false
+title = 'L/$\\lambda$ = 7.5, no numerics'
+allow_missing = false"""
+
+
+def _figure_rows():
+    for key, spec in sorted(_figures().items()):
+        if spec.lengths == "none":
+            dom = spec.x_domain(())[2]
+            lengths = "none (drawn against L/lambda)"
+        else:
+            dom = spec.x_domain((1.5,))[2]
+            lengths = ("exactly 1" if spec.max_lengths == 1 else f"1 to {spec.max_lengths}") + (
+                ", each N/2 with N odd >= 3 ('odd')" if spec.lengths == "odd" else "")
+        qs = [(q, QUANTITY_DOC.get((key, q), "")) for q in spec.quantities]
+        yield key, spec, dom, lengths, qs
+
+
+def scene_format(fmt: str = "text") -> str:
+    """The scene file format and every figure kind with its quantities, from :data:`FIELDS` and the registry.
+
+    ``fmt="text"`` for ``python -m verify scene --help``, ``"markdown"`` for
+    the README's section (``python -m verify scene --schema README.md``
+    rewrites it; a test checks that it is current).
+    """
+    if fmt not in ("text", "markdown"):
+        raise ValueError(f"fmt must be 'text' or 'markdown', got {fmt!r}")
+    md = fmt == "markdown"
+
+    def cell(t):  # a Markdown table cell: no column breaks, no math
+        return str(t).replace("|", "\\|").replace("$", "\\$")
+
+    out = []
+    intro = ("A scene file is TOML (.toml) or JSON (.json) holding one table of fields at its top level; it is "
+             "parsed as data and validated (never run). Lengths are in units of lambda/(2 pi) (lambda = 2 pi), "
+             "P in units of (B rho g)^(1/2).")
+    if md:
+        out += [intro, "", "| field | type | default | valid values | meaning |", "| --- | --- | --- | --- | --- |"]
+        for f in FIELDS:
+            out.append(f"| `{f.key}` | {cell(f.type)} | {cell(f.default)} | {cell(f.valid)} | {cell(f.doc)} |")
+        out += ["", "Figure kinds (the value of `figure`):", "",
+                "| figure | x variable and domain | quantities | lengths | snapshots | tolerance floor |",
+                "| --- | --- | --- | --- | --- | --- |"]
+        for key, spec, dom, lengths, qs in _figure_rows():
+            qtxt = "; ".join(f"`{q}`: {cell(d)}" for q, d in qs)
+            out.append(f"| `{key}` ({cell(spec.caption)}) | {cell(spec.x)}: {cell(dom)} | {qtxt} | {cell(lengths)} | "
+                       f"{'yes' if spec.snapshots else 'no'} | {spec.tolerance_floor:g} ({cell(spec.floor_reason)}) |")
+        out += ["", "Example:", "", "```toml", _EXAMPLE, "```"]
+        return "\n".join(out) + "\n"
+    import textwrap
+
+    def wrap(t, ind):
+        return textwrap.fill(t, 100, initial_indent=ind, subsequent_indent=ind)
+
+    out += [wrap(intro, ""), "", "fields:"]
+    for f in FIELDS:
+        out.append(f"  {f.key} ({f.type}; " + ("required)" if f.required else f"default: {f.default})"))
+        out.append(wrap(f"{f.doc}. Valid: {f.valid}.", "      "))
+    out += ["", "figure kinds (the value of 'figure'):"]
+    for key, spec, dom, lengths, qs in _figure_rows():
+        out.append(textwrap.fill(f"{key}: {spec.caption}", 100, initial_indent="  ", subsequent_indent="    "))
+        out.append(wrap(f"x = {spec.x}: {dom}; lengths: {lengths}; snapshots: {'yes' if spec.snapshots else 'no'}; "
+                        f"tolerance >= {spec.tolerance_floor:g} ({spec.floor_reason})", "      "))
+        for q, d in qs:
+            out.append(textwrap.fill(f"{q}: {d}", 100, initial_indent="      - ", subsequent_indent="        "))
+    out += ["", "example:", textwrap.indent(_EXAMPLE, "  ")]
+    return "\n".join(out) + "\n"
 
 
 # --------------------------------------------------------------------------- registry
@@ -368,16 +583,25 @@ def _builtin_fields(name, **fields):
 
 def names() -> list:
     """The names of the built-in scenes."""
-    _load()
+    _figures()
     return list(_BUILTIN)
 
 
 def get(name: str) -> Scene:
     """The built-in scene ``name`` (``ValueError`` listing the names if unknown)."""
-    _load()
+    _figures()
     if name not in _BUILTIN:
         raise ValueError(f"scene NAME must be one of {list(_BUILTIN)} (or use --file), got {name!r}")
     return validate(_BUILTIN[name], where=f"built-in scene {name}")
+
+
+def __getattr__(name):
+    # PEP 562: FIGURES on first use.  .builtin imports this package (its decorators and
+    # dataclasses), so it cannot be imported while this module runs; by the time anyone reads FIGURES the
+    # package is complete and importing .builtin is no cycle (~0.1 s: its numerics import lazily).
+    if name == "FIGURES":
+        return _figures()
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def run(scene: Scene, *, quick: bool = False, progress: bool = False) -> Result:
@@ -386,18 +610,53 @@ def run(scene: Scene, *, quick: bool = False, progress: bool = False) -> Result:
     ``quick`` lowers the resolution (fewer points, lengths and collocation
     nodes) for tests; the models and their error estimates are still reported.
     The linear algebra runs on one BLAS thread (see :mod:`._threads`).
+
+    Raises
+    ------
+    CurveError
+        A curve could not be computed (its ``missing`` names each and why)
+        and the scene does not set ``allow_missing``; or the figure cannot
+        be drawn without it.
+    ValueError
+        The scene asks for something its models cannot give (e.g. a
+        tolerance below the cheap model's error with ``numerics = false``).
     """
     import time
 
     from .._blas import single_blas_thread
+    from ._compute import collecting
 
-    _load()
-    with single_blas_thread():
+    spec = _figures()[scene.figure]
+    with single_blas_thread(), collecting() as missing:
         t0 = time.perf_counter()
-        res = FIGURES[scene.figure].builder(scene, quick=quick, progress=progress)
+        try:
+            res = spec.builder(scene, quick=quick, progress=progress)
+        except (ValueError, CurveError):
+            raise
+        except Exception as exc:
+            if missing.items:  # the builder tripped over a curve it did not get
+                raise CurveError(missing.items + [(f"figure {scene.figure}", "cannot be drawn without them "
+                                                   f"({type(exc).__name__}: {exc})")]) from exc
+            if isinstance(exc, RuntimeError):  # a numerical stage gave up outside the curves' bookkeeping
+                raise CurveError([(f"scene {scene.name}", str(exc))]) from exc
+            raise
         res.elapsed = time.perf_counter() - t0
+        lost = missing.items
+    if lost and not scene.allow_missing:
+        raise CurveError(lost)
+    for what, why in lost:
+        res.notes.append(f"MISSING (allow_missing = true): {what}: {why}")
+    if scene.xlabel:
+        drawn = [p for p in res.panels if any(c.panel == p.key and c.x_name == spec.x for c in res.curves)]
+        for p in drawn:
+            p.xlabel = scene.xlabel
+        if not drawn:
+            res.notes.append(f"xlabel {scene.xlabel!r} not used: no panel of this scene is drawn against {spec.x}")
     return res
 
 
-def _load():
+def _figures() -> dict:
+    """The registry of figure kinds, after .builtin has filled it."""
     from . import builtin  # noqa: F401  (registers the figures and the built-in scenes)
+
+    return _FIGURES

@@ -24,13 +24,16 @@ Lengths are in units of lambda/(2 pi) (lambda = 2 pi).
 from __future__ import annotations
 
 import math
+from contextlib import contextmanager
+from contextvars import ContextVar
 from dataclasses import dataclass, field
 from functools import lru_cache
 
 import numpy as np
 
-from asymptotics import numeric as NUM
-from asymptotics._generated import fold_f64, periodic_f64
+# asymptotics.numeric (SciPy) and the generated modules (SymPy through asymptotics.rewrites) take ~1.3 s to
+# import: each helper imports what it uses, so that importing the scenes (the registry, --help, validation)
+# stays cheap.
 
 LAMBDA = 2 * math.pi
 EPS = float(np.finfo(float).eps)
@@ -39,23 +42,25 @@ F64 = 8 * EPS
 
 
 def N_of(L_over_lambda) -> int:
-    """N with L = N pi (L/lambda = N/2)."""
+    """N with L = N pi (L/lambda = N/2): the scenes' commensurate length (the mode is :func:`primary_mode`)."""
     return int(round(2 * L_over_lambda))
 
 
 # --------------------------------------------------------------------------- periodic branch (Sec. III)
 def periodic_load(L, Delta, tol):
-    """P on the exact periodic branch (n = N) at the confinements ``Delta``: (P, method, error estimate).
+    """P on the exact periodic branch (n = primary_mode(L) = N) at the confinements ``Delta``: (P, method, error).
 
     Through :func:`verify.dispatch.dispatch` ("periodic P(Delta/L)", which
     picks a series, the generated code or mpmath) where Delta/L <= 1/9, its
     domain; beyond it, the generated code directly.
     """
+    from asymptotics import numeric as NUM
+    from asymptotics._generated import periodic_f64
     from verify.dispatch import dispatch
 
     delta = np.asarray(Delta, dtype=float) / L
     if delta.max() <= 1 / 9:
-        c = dispatch("periodic P(Delta/L)", {"delta": delta}, tol)
+        c = dispatch("periodic P(Delta/L)", {"delta": delta, "L": L}, tol)
         return np.array([float(v) for v in c.values]), f"exact periodic branch, Eq. (p-period-final), via dispatch: {c.method}", c.error_estimate
     k = periodic_f64.periodic_k_of_delta(np.asarray(Delta, dtype=float), L)
     P = periodic_f64.periodic_P_commensurate_of_k(k, L)
@@ -64,8 +69,11 @@ def periodic_load(L, Delta, tol):
 
 
 def periodic_amplitude(L, Delta):
-    """A = 2k/q of the exact periodic branch at the confinements ``Delta`` (n = N): (A, method, error)."""
-    N = N_of(L / LAMBDA)
+    """A = 2k/q of the exact periodic branch at the confinements ``Delta`` (n = primary_mode(L)): (A, method, error)."""
+    from asymptotics._generated import periodic_f64
+    from asymptotics.wrinkle import primary_mode
+
+    N = primary_mode(L)
     k = periodic_f64.periodic_k_of_delta(np.asarray(Delta, dtype=float), L)
     A = periodic_f64.periodic_amplitude_of_k(k, L, N)
     # k(Delta) then L k/(n K): two generated evaluations, each within 8 eps
@@ -73,13 +81,17 @@ def periodic_amplitude(L, Delta):
 
 
 def periodic_profile(L, Delta, npts=801):
-    """The exact periodic profile at ``Delta`` (n = N): s, x(s), h(s) (derived sign) and phi(s).
+    """The exact periodic profile at ``Delta`` (n = primary_mode(L)): s, x(s), h(s) (derived sign) and phi(s).
 
     h is the generated ``periodic_profile_of_k``, h = -(2k/q) cn(q s + eps K);
     x(s) = s + L/2 - int_{-L/2}^s (1 - cos phi) in closed form,
     int (1 - cos phi) ds = (2/q)[u - calE(u)], calE(u) = E(am u | m) (DLMF 22.16.14).
     """
-    N = N_of(L / LAMBDA)
+    from asymptotics import numeric as NUM
+    from asymptotics._generated import periodic_f64
+    from asymptotics.wrinkle import primary_mode
+
+    N = primary_mode(L)
     k = float(periodic_f64.periodic_k_of_delta(Delta, L))
     s = np.linspace(-L / 2, L / 2, npts)
     h = periodic_f64.periodic_profile_of_k(s, k, L, N)
@@ -103,6 +115,8 @@ def periodic_profile(L, Delta, npts=801):
 def onset(L):
     """(Delta_F, P_F, A_F): the leading-order fold branch at m = 0 (generated code of Eqs. Deltafold,
     pressure-fold, localized-profile), the paper's Eqs. (Deltacc), (Pcc)."""
+    from asymptotics._generated import fold_f64
+
     return (float(fold_f64.fold_delta_of_m(0.0, L)), float(fold_f64.fold_P_of_m(0.0, L)),
             float(fold_f64.fold_profile_of_m(0.0, 0.0, L)))
 
@@ -113,6 +127,7 @@ def fold_branch(L, Delta, tol):
     Returns a dict with the arrays and ``method_P``, ``numerical_error``
     (the float64 evaluation; the *model* error is :func:`onset_error`).
     """
+    from asymptotics._generated import fold_f64
     from verify.dispatch import dispatch
 
     D = np.asarray(Delta, dtype=float)
@@ -128,6 +143,8 @@ def fold_branch(L, Delta, tol):
 
 def fold_profile(L, Delta, npts=801):
     """h(s) of Eq. (localized-profile) at ``Delta`` >= Delta_F (generated float64)."""
+    from asymptotics._generated import fold_f64
+
     m, m1 = fold_f64.fold_m_m1_of_delta(float(Delta), L)
     s = np.linspace(-L / 2, L / 2, npts)
     return {"s": s, "h": fold_f64.fold_profile_of_m(s, None, L, m1=float(m1)), "m": float(m), "m1": float(m1)}
@@ -194,6 +211,60 @@ def onset_error(L_over_lambda, even=None) -> dict:
 
 
 # --------------------------------------------------------------------------- the full problem (collocation)
+class CurveError(RuntimeError):
+    """A curve of a scene could not be computed (and the scene does not allow missing curves).
+
+    ``missing`` lists ``(curve, reason)``: which curve, in words (branch, length, Delta), and why.
+    """
+
+    def __init__(self, missing):
+        self.missing = list(missing)
+        super().__init__("; ".join(f"{what}: {why}" for what, why in self.missing))
+
+
+class Missing:
+    """The curves a scene run could not compute, collected by the helpers below while :func:`collecting` is active.
+
+    A continuation in :func:`full_problem` may be repeated on a finer grid (the builders refine it until its
+    grid error meets the tolerance); only the failures of the last call for each (L/lambda, Delta_max,
+    ds_max) count, as the builder draws that one.  Failures of :func:`solution_on` are kept as they come.
+    """
+
+    def __init__(self):
+        self._by_problem: dict = {}
+        self._other: list = []
+
+    def problem(self, key, failures):
+        self._by_problem[key] = list(failures)
+
+    def add(self, what, why):
+        self._other.append((what, why))
+
+    @property
+    def items(self) -> list:
+        out = [f for fs in self._by_problem.values() for f in fs] + self._other
+        seen, uniq = set(), []
+        for f in out:
+            if f not in seen:
+                seen.add(f)
+                uniq.append(f)
+        return uniq
+
+
+_MISSING: ContextVar = ContextVar("scene_missing_curves", default=None)
+
+
+@contextmanager
+def collecting():
+    """Collect the curves that could not be computed (a :class:`Missing`), for :func:`verify.scenes.run`."""
+    m = Missing()
+    token = _MISSING.set(m)
+    try:
+        yield m
+    finally:
+        _MISSING.reset(token)
+
+
 def fine_profile(sol, npts=801):
     """s, x(s), h(s), phi(s) of a collocation solution on a uniform grid.
 
@@ -271,8 +342,9 @@ class FullProblem:
     singular: list  # dicts: Delta, P, parity, kind
     lopsided: Branch | None
     fold: Branch | None
-    failures: list
+    failures: list  # texts for the notes
     ppw: int = 36
+    missing: list = field(default_factory=list)  # (branch, reason) of the branches that could not be computed
 
 
 def _branch_points(g, pts, name, Delta_max, ppw, index_at=None):
@@ -300,9 +372,14 @@ def _with_start(sp, pts):
     return out
 
 
-@lru_cache(maxsize=16)
 def full_problem(L_over_lambda: float, Delta_max_over_lambda: float, ppw: int = 36, ds_max: float = 0.05) -> FullProblem:
     """Continue the periodic branch of the full problem to Delta_max, and switch at its first odd and even points.
+
+    A branch that cannot be computed (branch switching or Newton fails, or the
+    continuation's step falls below its minimum) is ``None`` or cut short, and
+    ``failures`` says which and why; inside a scene run (:func:`collecting`)
+    these are also reported as missing curves.  Cached (the builders share
+    continuations).
 
     Parameters
     ----------
@@ -316,6 +393,24 @@ def full_problem(L_over_lambda: float, Delta_max_over_lambda: float, ppw: int = 
     ds_max : float
         Largest continuation step (smaller: denser points along the curves).
     """
+    fp = _full_problem(float(L_over_lambda), float(Delta_max_over_lambda), int(ppw), float(ds_max))
+    m = _MISSING.get()
+    if m is not None:
+        r = fp.L_over_lambda
+        found = [(f"the {name} of the full problem at L/lambda = {r:g}", why) for name, why in fp.missing]
+        for br in (fp.periodic, fp.lopsided, fp.fold):
+            # a continuation that gave up (the corrector failing at the smallest step) has cut the curve short;
+            # self-contact and loss of resolution are the model's and the grid's limits, reported by the builders
+            if br is not None and br.stopped.startswith("step below ds_min"):
+                found.append((f"the {br.name} branch of the full problem at L/lambda = {r:g} beyond Delta/lambda = "
+                              f"{br.Delta.max() / LAMBDA:.4f}", br.stopped))
+        m.problem((r, float(Delta_max_over_lambda), float(ds_max)), found)
+    return fp
+
+
+@lru_cache(maxsize=16)
+def _full_problem(L_over_lambda: float, Delta_max_over_lambda: float, ppw: int, ds_max: float) -> FullProblem:
+    from asymptotics.wrinkle import primary_mode
     from verify.bvp import continuation as C
     from verify.bvp.collocation import grid_for, solve
 
@@ -326,14 +421,14 @@ def full_problem(L_over_lambda: float, Delta_max_over_lambda: float, ppw: int = 
     g = grid_for(L, ppw, symmetry="even" if L_over_lambda >= 4 else None)
     npts = g.N
     Dmax = Delta_max_over_lambda * LAMBDA
-    start = solve(L, 0.02 * math.pi**2 / L, N=g.p, n=N, elements=g.elements)
+    start = solve(L, 0.02 * math.pi**2 / L, N=g.p, n=primary_mode(L), elements=g.elements)
     g = start.g
     pts, sings = C.continue_branch(start, Dmax, ds_max=ds_max, stop=_stop)
     first = sings[0].Delta if sings else Dmax
     periodic = _branch_points(g, pts, "periodic", Dmax, ppw, index_at=0.5 * first)
     singular = [{"Delta": s.Delta, "P": s.P, "parity": s.parity, "kind": s.kind} for s in sings]
     lop = fold = None
-    failures = []
+    failures, missing = [], []
     odd = next((s for s in sings if s.parity == "odd"), None)
     even = next((s for s in sings if s.parity == "even"), None)
     if odd is not None:
@@ -344,32 +439,47 @@ def full_problem(L_over_lambda: float, Delta_max_over_lambda: float, ppw: int = 
             lop = _branch_points(g, _with_start(odd, bp), "lopsided", Dmax, ppw)
         except RuntimeError as exc:
             failures.append(f"lopsided branch: {exc}")
+            missing.append(("lopsided branch", str(exc)))
     if even is not None:
         best = None
+        tried = []
         for sign in (1, -1):
             try:
                 y, d = C.switch_branch(g, even, ds=0.02, sign=sign)
                 so = C.solution_of(g, y)
             except RuntimeError as exc:
                 failures.append(f"fold branch, direction {sign:+d}: {exc}")
+                tried.append(f"direction {sign:+d}: {exc}")
                 continue
             # the symmetric fold: largest deflection at the centre (the other direction grows at the ends)
             _, smax = so.max_deflection
             if abs(smax) < LAMBDA / 2:
                 best = (so, d)
                 break
-        if best is not None:
+            tried.append(f"direction {sign:+d}: the largest deflection at s/lambda = {smax / LAMBDA:.3f}, "
+                         "not at the centre")
+        if best is None:
+            why = "branch switching at the even point gave no fold at the centre (" + "; ".join(tried) + ")"
+            if not any(f.startswith("fold branch") for f in failures):
+                failures.append(f"fold branch: {why}")
+            missing.append(("symmetric fold branch", why))
+        else:
             try:
                 bp, _ = C.continue_branch(best[0], Dmax, direction=best[1], max_steps=400, locate=False, ds_max=ds_max,
                                           stop=_stop)
                 fold = _branch_points(g, _with_start(even, bp), "symmetric fold", Dmax, ppw)
             except RuntimeError as exc:
                 failures.append(f"fold branch: {exc}")
-    return FullProblem(L_over_lambda, npts, g, periodic, singular, lop, fold, failures, ppw)
+                missing.append(("symmetric fold branch", str(exc)))
+    return FullProblem(L_over_lambda, npts, g, periodic, singular, lop, fold, failures, ppw, missing)
 
 
 def solution_on(fp: FullProblem, branch: Branch, Delta):
-    """The collocation solution on ``branch`` at ``Delta`` (Newton at fixed Delta from the nearest point), or None."""
+    """The collocation solution on ``branch`` at ``Delta`` (Newton at fixed Delta from the nearest point), or None.
+
+    None outside the branch's range (the branch ends there: self-contact, the end of the range) or if Newton
+    fails; a failure is reported as a missing curve inside a scene run (:func:`collecting`).
+    """
     from verify.bvp.collocation import newton
 
     if branch is None or not (branch.Delta.min() <= Delta <= branch.Delta.max()):
@@ -377,5 +487,9 @@ def solution_on(fp: FullProblem, branch: Branch, Delta):
     j = int(np.argmin(np.abs(branch.Delta - Delta)))
     try:
         return newton(fp.g, branch.ys[j][:-1], float(Delta))
-    except RuntimeError:
+    except RuntimeError as exc:
+        m = _MISSING.get()
+        if m is not None:
+            m.add(f"the {branch.name} solution of the full problem at L/lambda = {fp.L_over_lambda:g}, "
+                  f"Delta/lambda = {Delta / LAMBDA:.4g}", str(exc))
         return None

@@ -318,6 +318,14 @@ def _profiles_scene(scene, quick, kind):
         if kind == "periodic" and scene.paper_version:
             b.panels[-1].vlines.append((PAPER_FIG2_TRANSITION, dict(color="0.5", lw=0.8, ls="--")))
             b.panels[-1].texts.append((0.02, 0.04, f"dashed line: the paper's transition {PAPER_FIG2_TRANSITION}", {}))
+    if want_h and fp is not None and kind == "periodic":
+        on = [c for c in b.curves if c.id.startswith("corrected_h_bvp_")]
+        below = [dl for dl in snaps if dl * LAMBDA <= D_odd]
+        if on and below:
+            err_on = max(c.error for c in on if c.error is not None)
+            b.notes.append(f"Toolkit's profiles at Delta/lambda = {', '.join(f'{v:g}' for v in below)} (below the odd "
+                           "point): the numerics (dashed) are the exact periodic solution drawn on top of it: they "
+                           f"coincide to the collocation's error ({err_on:.1e}).")
     # the findings, in words, with the numbers from the code
     if kind == "periodic":
         b.notes.append("Eq. (profile-period-hinged) as printed, h = +(2k/q) cn(qs + eps K), is the mirror image h -> -h "
@@ -532,7 +540,8 @@ def _fig04(scene, quick=False, progress=False):
             b.curve(f"{key}_fold_ms", key, Df / LAMBDA, fb["P"], "fold: multiple scales (leading order)",
                     ms_model + fb["method_P"], max(oe["Delta"], oe["P"], fb["numerical_error"]), ms_kind,
                     "Delta/lambda", "P", color="r", ls="-.", lw=1.4)
-        b.curve(f"{key}_infinite", key, D / LAMBDA, Pinf, "infinite sheet, Eq. (p-infinite)",
+        b.curve(f"{key}_infinite", key, D / LAMBDA, Pinf, "infinite sheet, Eq. (p-infinite)" + (
+                    "; the symmetric folds on it (right panel)" if key == "corrected" and bvp else ""),
                 "P = 2 - Delta^2/16, generated float64", C.F64, "float64 rounding (exact relation)", "Delta/lambda", "P",
                 color="k", ls="--", lw=1.0)
         if bvp:
@@ -547,11 +556,15 @@ def _fig04(scene, quick=False, progress=False):
                             "numerics, symmetric branch" if k2 == "periodic" else "", bmodel, e2, ek, "Delta/lambda",
                             "P", ls="none", marker="o", mfc="none", ms=4, color="0.3", nolegend=k2 != "periodic")
             else:
-                for k2, lab, stl in (("lopsided_plus", "lopsided fold (full problem)", dict(color="C3", lw=1.5)),
-                                     ("fold_centre", "symmetric fold, centre (full problem)",
-                                      dict(color="C1", lw=1.2, ls="-.")),
+                # the centre and the edge folds lie on one line (and on the infinite sheet's): circles on every
+                # other point for the centre, crosses on the points between for the edges, so that both show
+                for k2, lab, stl in (("lopsided_plus", "lopsided fold = half fold at one end (full problem)",
+                                      dict(color="C3", lw=1.5)),
+                                     ("fold_centre", "symmetric fold at the centre (full problem)",
+                                      dict(color="C1", lw=1.0, ls="-", marker="o", mfc="none", ms=5,
+                                           markevery=(0, 2))),
                                      ("fold_edges", "symmetric, folds at both edges (full problem)",
-                                      dict(color="C4", lw=1.0, ls="--"))):
+                                      dict(color="C4", ls="none", marker="x", ms=6, markevery=(1, 2)))):
                     if k2 not in bvp:
                         continue
                     t, e2, ek, idx, dE = bvp[k2]
@@ -569,6 +582,15 @@ def _fig04(scene, quick=False, progress=False):
                      else f"even point: the symmetric fold bifurcates, Delta/lambda = {Dp_ / LAMBDA:.6f}"),
                     pts_model, pts_err, pts_kind, "Delta/lambda", "P", ls="none", marker=mk, ms=7,
                     mfc="none" if parity == "odd" else "k", mec="k", color="k", zorder=5)
+    if fb is not None and scene.paper_version:
+        sel = Df >= 2 * DF
+        if sel.any():
+            dd = float(np.max(np.abs(fb["P"][sel] - limits_f64.infinite_sheet_P_of_delta(Df[sel]))))
+            b.notes.append(f"Left panel: beyond Delta = 2 Delta_F the multiple-scale fold (dash-dot) lies within {dd:.1e} "
+                           "in P of the infinite sheet's line (dashed), as do the numerics (circles): one line at the "
+                           "drawn accuracy.")
+    if bvp:
+        _fig04_laws(b, bvp, lo, hi)
     b.notes.append(f"Fold branch in the toolkit's panel: {'multiple scales at leading order' if model_kind == 'ms' else 'the full problem'}"
                    f", the cheapest model meeting the tolerance {b.tol:g} (the leading order is off by {oe['Delta']:.1e} "
                    f"in Delta_F and {oe['P']:.1e} in P_F at its onset).")
@@ -585,7 +607,68 @@ def _fig04(scene, quick=False, progress=False):
                 if ok.any():
                     parts.append(f"{k2}: E - E_periodic from {np.min(dE[ok]):.3g} to {np.max(dE[ok]):.3g}")
         b.notes.append("Energies at the same Delta relative to the wrinkles (fig4_data): " + "; ".join(parts) + ".")
-    return b.result()
+    return b.result(ncols=3 if (bvp and scene.paper_version) else 2)
+
+
+def _fig04_laws(b, bvp, lo, hi):
+    """Fig. 4's third panel: how far the full problem's folds are from the infinite sheet's laws.
+
+    A symmetric fold (at the centre, or two half folds at the edges) follows P = 2 - Delta^2/16, Eq.
+    (p-infinite); the lopsided fold is half a fold at one end carrying the whole Delta, i.e. half of an
+    infinite-sheet fold of displacement 2 Delta: P = 2 - (2 Delta)^2/16 = 2 - Delta^2/4.  Both laws are
+    measured here against the branches, not assumed.
+    """
+    laws = {"fold_centre": 16.0, "fold_edges": 16.0, "lopsided_plus": 4.0}
+    b.panel("laws", "distance of the folds from the infinite-sheet laws (log scale)", r"$\Delta/\lambda$",
+            r"$|P - P_{\rm law}|$", logy=True, legend="upper right")
+    meas = {}
+    for k2, lab, stl in (("lopsided_plus", "lopsided fold against 2 - Delta^2/4 (half fold at an end)",
+                          dict(color="C3", lw=1.5)),
+                         ("fold_centre", "centre fold against 2 - Delta^2/16, Eq. (p-infinite)",
+                          dict(color="C1", lw=1.0, marker="o", mfc="none", ms=5, markevery=(0, 2))),
+                         ("fold_edges", "edge folds against 2 - Delta^2/16, Eq. (p-infinite)",
+                          dict(color="C4", ls="none", marker="x", ms=6, markevery=(1, 2)))):
+        if k2 not in bvp:
+            continue
+        t, e2, ek = bvp[k2][:3]
+        sel = (t["Delta_over_lambda"] >= lo) & (t["Delta_over_lambda"] <= hi)
+        x, P = t["Delta_over_lambda"][sel], t["P"][sel]
+        d = np.abs(P - (2 - (x * LAMBDA) ** 2 / laws[k2]))
+        meas[k2] = (x, P, d)
+        b.curve(f"laws_{k2}", "laws", x, np.maximum(d, 1e-16), lab, "difference of the full problem's branch "
+                "(verify.bvp.figures.fig4_data) from the law (exact arithmetic on its float64 points)", e2, ek,
+                "Delta/lambda", "|P - P_law|", **stl)
+    if "fold_centre" in meas and "fold_edges" in meas:
+        (xc, Pc, dc), (xe, Pe, de) = meas["fold_centre"], meas["fold_edges"]
+        o = np.argsort(xe)
+        dce = np.abs(Pc - np.interp(xc, xe[o], Pe[o]))
+        b.curve("laws_centre_minus_edges", "laws", xc, np.maximum(dce, 1e-16), "centre fold against the edge folds",
+                "difference of two branches of verify.bvp.figures.fig4_data (edges interpolated linearly in Delta)",
+                None, "", "Delta/lambda", "|P_centre - P_edges|", color="0.35", lw=1.0, ls=":")
+        b.notes.append(
+            f"The symmetric folds at the centre (circles) and at both edges (crosses) coincide with each other to "
+            f"{np.max(dce):.1e} in P and with the infinite-sheet line P = 2 - Delta^2/16 (Eq. (p-infinite)) to "
+            f"{max(np.max(dc), np.max(de)):.1e} (largest at their onset, Delta/lambda = {xc[np.argmax(dc)]:.3f}, falling "
+            f"to {dc[np.argmax(xc)]:.1e} at Delta/lambda = {np.max(xc):.3f}): at the drawn accuracy the three are one "
+            "line; the right panel tells them apart.")
+    if "lopsided_plus" in meas:
+        xl, Pl, dl = meas["lopsided_plus"]
+        rel = dl / np.abs(Pl)
+        o = np.argsort(xl)
+        good = np.flatnonzero(np.maximum.accumulate(rel[o][::-1])[::-1] <= 1e-4)
+        beyond = f"beyond Delta/lambda = {xl[o][good[0]]:.3f} to {np.max(rel[o][good]):.1e} (relative)" if good.size else \
+            "nowhere on the drawn range to 1e-4"
+        b.notes.append(
+            f"The lopsided fold is half a fold at one end carrying the whole Delta, that is half of an infinite-sheet "
+            f"fold of displacement 2 Delta: P = 2 - (2 Delta)^2/16 = 2 - Delta^2/4. Measured on the full problem's "
+            f"branch it holds {beyond}; near the branch's onset it departs (relative {rel[o][0]:.1e} at "
+            f"Delta/lambda = {xl[o][0]:.3f}, the wrinkles' odd point). That is why it falls to P = {np.min(Pl):.2f} at "
+            f"Delta/lambda = {xl[np.argmin(Pl)]:.3f}, far below the symmetric folds.")
+        xs = np.linspace(lo, hi, 120)
+        xs = xs[xs >= np.min(xl)]
+        b.curve("corrected_half_fold_law", "corrected", xs, 2 - (xs * LAMBDA) ** 2 / 4,
+                "half fold at an end: 2 - Delta^2/4", "P = 2 - Delta^2/4 (Eq. (p-infinite) with 2 Delta), exact "
+                "float64", C.F64, "float64 rounding (exact relation)", "Delta/lambda", "P", color="k", ls=":", lw=1.0)
 
 
 # =========================================================================== Fig. 5
@@ -720,7 +803,7 @@ def _fig05(scene, quick=False, progress=False):
                 continue
             if DF_next is not None:
                 b.curve(f"{key}_next", key, rr, conv(theory("next", q, Lv)),
-                        "next order " + tex(no.Delta_F if q == "Delta_F" else no.P_F),
+                        "next order " + tex(no.Delta_F if q == "Delta_F" else no.P_F) + " (on the leading line at large L/lambda)",
                         "multiple scales at eps^6 (asymptotics.multiscale.next_order)", e_next, ek, "L/lambda", yname,
                         color="C2", lw=1.2, ls="--")
             b.curve(f"{key}_odd_leading", key, rr, conv(theory("odd_lead", q, Lv)),
@@ -741,6 +824,15 @@ def _fig05(scene, quick=False, progress=False):
         best = ("leading order" if e_lead <= b.tol else
                 ("next order" if e_next <= b.tol else "the full problem's points"))
         nxt_txt = f", the next order by {e_next:.1e}" if DF_next is not None else ""
+        if DF_next is not None:
+            yl_, yn_ = conv(theory("lead", q, Lv)), conv(theory("next", q, Lv))
+            span = float(np.ptp(yl_))
+            close = np.abs(yn_ - yl_) <= 0.01 * span  # 1 % of the axis: under the line at the drawn width
+            beyond = next((float(rr[i]) for i in range(rr.size) if close[i:].all()), None)
+            if beyond is not None:
+                b.notes.append(f"{q}, toolkit's panel: the next-order line (dashed) lies on the leading-order line "
+                               f"within 1% of the axis for L/lambda >= {beyond:.2g} (largest difference there "
+                               f"{float(np.max(np.abs(yn_ - yl_)[rr >= beyond])):.1e}); it departs below.")
         b.notes.append(f"{q}: against the full problem's even points at the commensurate lengths "
                        f"(L/lambda = {Lol[isc].min():g}..{Lol[isc].max():g}) the leading order is off by up to "
                        f"{e_lead:.1e}{nxt_txt}: the cheapest model meeting the tolerance {b.tol:g} is {best}.")
@@ -774,16 +866,19 @@ def _fig06_domain(lengths):
         x="Delta/L", quantities=("P", "A"), x_domain=_fig06_domain, max_lengths=6, tolerance_floor=1e-9,
         floor_reason="the collocation's round-off and grid error")
 def _fig06(scene, quick=False, progress=False):
+    """Fig. 6.  One legend scheme: colour = the sheet length L/lambda, line style and marker = what is drawn
+    (the same in both panels).  The wrinkles' P and A depend on Delta/L alone for L = N pi, so the curves of
+    every length are one curve: drawn once in black, the coincidence measured and said."""
     b = _Builder(scene, quick)
     lo, hi = scene.x_range
     lengths = scene.L_over_lambda[:2] if quick else scene.L_over_lambda
     panels = {}
     for q in scene.quantities:
-        panels[q] = b.panel(q, ("(a) load against relative displacement; dash-dot: fold" if q == "P" else
-                                "(b) amplitudes: solid A (wrinkles) and A0 (fold), dotted A1 (fold)"),
-                            r"$\Delta/L$", r"$P$" if q == "P" else r"$A/\lambda$",
-                            legend="lower left" if q == "P" else "upper left", xlim=(lo, hi))
-    PF_min, A_F_max = 2.0, 0.0
+        panels[q] = b.panel(q, ("(a) load against relative displacement" if q == "P" else
+                                "(b) amplitudes against relative displacement"),
+                            r"$\Delta/L$", r"$P$" if q == "P" else r"$A/\lambda$", legend="best", xlim=(lo, hi))
+    spread = {"P": [], "A": []}
+    wr_style = dict(color="k", lw=1.6, zorder=4)
     for j, r in enumerate(lengths):
         N = C.N_of(r)
         L = N * math.pi
@@ -791,8 +886,6 @@ def _fig06(scene, quick=False, progress=False):
         t = np.linspace(lo, hi, b.npts)
         D = t * L
         DF, PF, AF = C.onset(L)
-        PF_min = min(PF_min, PF)
-        A_F_max = max(A_F_max, AF / LAMBDA)
         model_kind, oe = _fold_model(b, r, scene.numerics)
         sp_ = C.singular_points(N)
         ms_err = max(oe["Delta"], oe["P"])
@@ -800,63 +893,88 @@ def _fig06(scene, quick=False, progress=False):
         Df = np.concatenate([[DF], D[D > DF]]) if DF < D[-1] else np.array([])
         fb = C.fold_branch(L, Df, b.tol) if Df.size > 1 else None
         fp = _full(b, r, hi * L / LAMBDA) if model_kind == "bvp" else None
-        first = j == 0
+        fold_route = "multiple scales" if model_kind == "ms" else "full problem"
+        Lkey = f"L/lambda = {r}"
         for q in scene.quantities:
             if q == "P":
                 Pp, meth, err = C.periodic_load(L, D, b.tol)
-                b.curve(f"P_periodic_{r}", "P", t, Pp, f"L/lambda = {r}", meth, err,
-                        "dispatch's estimate", "Delta/L", "P", color=col, lw=1.4)
+                spread["P"].append(Pp)
+                b.curve(f"P_periodic_{r}", "P", t, Pp,
+                        "wrinkles $P_p$, every L/lambda: one curve ($P$ depends on Delta/L alone)", meth, err,
+                        "dispatch's estimate", "Delta/L", "P", nolegend=j > 0, **wr_style)
                 if fb is not None and model_kind == "ms":
-                    b.curve(f"P_fold_{r}", "P", Df / L, fb["P"], f"L/lambda = {r}: fold (multiple scales)",
+                    b.curve(f"P_fold_{r}", "P", Df / L, fb["P"], f"{Lkey}: fold (multiple scales)",
                             "multiple scales, leading order; P via dispatch: " + fb["method_P"],
-                            max(ms_err, fb["numerical_error"]), ms_kind, "Delta/L", "P", color=col, ls="-.", lw=1.2,
-                            nolegend=True)
+                            max(ms_err, fb["numerical_error"]), ms_kind, "Delta/L", "P", color=col, ls="-.", lw=1.3,
+                            key_colour=Lkey, key_style=f"fold ({fold_route})")
                 elif fp is not None and fp.fold is not None:
                     model, e2, ek = _bvp_model(fp, fp.fold)
-                    b.curve(f"P_fold_{r}", "P", fp.fold.Delta / L, fp.fold.P, f"L/lambda = {r}: symmetric fold "
-                            "(full problem)", model, e2, ek, "Delta/L", "P", color=col, ls="-.", lw=1.2, nolegend=True)
-                b.curve(f"P_bif_{r}", "P", [DF / L], [PF], "fold bifurcation, Sec. V (paper)",
+                    b.curve(f"P_fold_{r}", "P", fp.fold.Delta / L, fp.fold.P, f"{Lkey}: symmetric fold "
+                            "(full problem)", model, e2, ek, "Delta/L", "P", color=col, ls="-.", lw=1.3,
+                            key_colour=Lkey, key_style=f"fold ({fold_route})")
+                b.curve(f"P_bif_{r}", "P", [DF / L], [PF], f"{Lkey}: fold bifurcation, Sec. V (paper)",
                         "Delta_F/L = lambda^2/L^2, P = 2 - 2 Delta_F/L (Sec. V)", oe["P"], ms_kind, "Delta/L", "P",
-                        ls="none", marker="o", color=col, ms=5, nolegend=not first, mec="k" if first else col)
+                        ls="none", marker="o", color=col, mec="k", ms=6, zorder=6, key_colour=Lkey,
+                        key_style="fold bifurcation (paper, Sec. V)")
                 b.curve(f"P_odd_{r}", "P", [sp_["odd"][0] / L], [sp_["odd"][1]],
-                        "odd point: wrinkles unstable beyond (toolkit)", C.SINGULAR_MODEL,
+                        f"{Lkey}: odd point: wrinkles unstable beyond (toolkit)", C.SINGULAR_MODEL,
                         C.SINGULAR_ERROR, C.SINGULAR_KIND, "Delta/L", "P", ls="none", marker="s", mfc="none",
-                        mec=col, ms=6, nolegend=not first)
+                        mec=col, color=col, mew=1.5, ms=7, zorder=6, key_colour=Lkey,
+                        key_style="odd point: wrinkles unstable beyond (toolkit)")
             else:
                 A, ameth, aerr = C.periodic_amplitude(L, D)
                 below = D <= DF
-                b.curve(f"A_periodic_{r}", "A", t[below], A[below] / LAMBDA, f"L/lambda = {r}",
-                        ameth, aerr, "two generated evaluations", "Delta/L", "A/lambda", color=col, lw=1.4)
+                spread["A"].append(np.where(below, A, np.nan))
+                b.curve(f"A_periodic_{r}", "A", t[below], A[below] / LAMBDA,
+                        "wrinkles A, every L/lambda: one curve (each ends at its Delta_F)", ameth, aerr,
+                        "two generated evaluations", "Delta/L", "A/lambda", nolegend=j > 0, **wr_style)
                 if fb is not None and model_kind == "ms":
-                    for key, ls in (("A0", "-"), ("A1", ":")):
+                    for key, ls in (("A0", "--"), ("A1", ":")):
                         b.curve(f"{key}_fold_{r}", "A", Df / L, fb[key] / LAMBDA,
-                                f"L/lambda = {r}: {key} (multiple scales)",
+                                f"{Lkey}: {key} (multiple scales)",
                                 "multiple scales, leading order, Eq. (localized-profile) at s = 0, pi",
-                                ms_err, ms_kind, "Delta/L", f"{key}/lambda", color=col, ls=ls, lw=1.1, nolegend=True)
+                                ms_err, ms_kind, "Delta/L", f"{key}/lambda", color=col, ls=ls, lw=1.3,
+                                key_colour=Lkey, key_style=(f"A0 = $|h(0)|$, fold ({fold_route})" if key == "A0" else
+                                                            f"A1 = $|h(\\pi)|$, fold ({fold_route})"))
                 elif fp is not None and fp.fold is not None:
                     a0, a1 = _bvp_amplitudes(fp, fp.fold)
                     model, e2, ek = _bvp_model(fp, fp.fold)
-                    for key, arr, ls in (("A0", a0, "-"), ("A1", a1, ":")):
-                        b.curve(f"{key}_fold_{r}", "A", fp.fold.Delta / L, arr / LAMBDA, f"L/lambda = {r}: {key} "
-                                "(full problem)", model, e2, ek, "Delta/L", f"{key}/lambda", color=col, ls=ls, lw=1.1,
-                                nolegend=True)
-                b.curve(f"A_bif_{r}", "A", [DF / L], [AF / LAMBDA], "fold bifurcation, Sec. V (paper)",
+                    for key, arr, ls in (("A0", a0, "--"), ("A1", a1, ":")):
+                        b.curve(f"{key}_fold_{r}", "A", fp.fold.Delta / L, arr / LAMBDA, f"{Lkey}: {key} "
+                                "(full problem)", model, e2, ek, "Delta/L", f"{key}/lambda", color=col, ls=ls, lw=1.3,
+                                key_colour=Lkey, key_style=(f"A0 = $|h(0)|$, fold ({fold_route})" if key == "A0" else
+                                                            f"A1 = $|h(\\pi)|$, fold ({fold_route})"))
+                b.curve(f"A_bif_{r}", "A", [DF / L], [AF / LAMBDA], f"{Lkey}: fold bifurcation, Sec. V (paper)",
                         "A/lambda = lambda/(L pi) at Delta_F (Sec. V)", oe["Delta"] / 2,
                         "half the onset error of Delta_F (A ~ Delta^(1/2))", "Delta/L", "A/lambda", ls="none",
-                        marker="o", color=col, ms=5, nolegend=not first, mec="k" if first else col)
+                        marker="o", color=col, mec="k", ms=6, zorder=6, key_colour=Lkey,
+                        key_style="fold bifurcation (paper, Sec. V)")
                 Aodd = C.periodic_amplitude(L, np.array([sp_["odd"][0]]))[0][0]
                 b.curve(f"A_odd_{r}", "A", [sp_["odd"][0] / L], [Aodd / LAMBDA],
-                        "odd point: wrinkles unstable beyond (toolkit)", C.SINGULAR_MODEL,
+                        f"{Lkey}: odd point: wrinkles unstable beyond (toolkit)", C.SINGULAR_MODEL,
                         C.SINGULAR_ERROR, C.SINGULAR_KIND, "Delta/L", "A/lambda", ls="none", marker="s",
-                        mfc="none", mec=col, ms=6, nolegend=not first)
+                        mfc="none", mec=col, color=col, mew=1.5, ms=7, zorder=6, key_colour=Lkey,
+                        key_style="odd point: wrinkles unstable beyond (toolkit)")
         b.notes.append(f"L/lambda = {r}: fold branch by {'multiple scales (leading order)' if model_kind == 'ms' else 'the full problem'}"
                        f"; the leading order is off by {oe['Delta']:.1e} in Delta_F and {oe['P']:.1e} in P_F at onset; "
                        f"odd point at Delta/L = {sp_['odd'][0] / L:.6f} = {sp_['odd'][0] / DF:.3f} Delta_F/L (square).")
-    if "P" in panels:
-        panels["P"].ylim = (PF_min - 0.6 * (2 - PF_min), 2 + 0.05 * (2 - PF_min))
-    if "A" in panels:
-        panels["A"].ylim = (0, 3.2 * A_F_max)
-    b.notes.append("Open squares (toolkit): at fixed Delta the wrinkles lose stability to a lopsided mode, before the "
+    for q, what in (("P", "P"), ("A", "A/lambda")):
+        arrs = spread[q]
+        if q in panels and len(arrs) > 1:
+            arr = np.array(arrs) / (1.0 if q == "P" else LAMBDA)
+            with np.errstate(invalid="ignore"):
+                fin = np.isfinite(arr)
+                both = (fin.sum(axis=0) > 1) & (np.where(fin, np.abs(arr), 0.0).max(axis=0) > 0)
+                sub = arr[:, both]
+                rel = (np.nanmax(sub, axis=0) - np.nanmin(sub, axis=0)) / np.abs(np.nanmax(sub, axis=0))
+            sp_max = float(np.max(rel)) if rel.size else 0.0
+            b.notes.append(f"Panel ({'a' if q == 'P' else 'b'}): the wrinkles' {what} for the {len(arrs)} lengths "
+                           f"L/lambda = {', '.join(f'{r:g}' for r in lengths)} coincide (for L = N pi it depends on "
+                           f"Delta/L alone): their largest relative spread where two or more are drawn is "
+                           f"{sp_max:.1e}; they are drawn as one black curve"
+                           + (", each length's ending at its own Delta_F (circles)." if q == "A" else "."))
+    b.notes.append("Colour: the sheet length; line style and marker: what is drawn, the same in both panels. "
+                   "Open squares (toolkit): at fixed Delta the wrinkles lose stability to a lopsided mode, before the "
                    "fold bifurcations (filled circles) that the paper marks.")
     return b.result()
 
@@ -979,6 +1097,32 @@ def _fig07(scene, quick=False, progress=False):
                     "exact infinite-sheet fold (Diamant & Witten 2011), closed-form h of Eq. (elastica-hydro)", 1e-13,
                     "float64 evaluation of the closed form (checked against mpmath quadrature in the tests)",
                     "Delta/lambda", f"{q}/lambda", color="k", ls=ls, lw=1.0)
+    # where curves lie on one another, say so with the measured distance (relative, on the upper half of the range)
+    mid = lo + 0.5 * (hi - lo)
+    for q in scene.quantities:
+        ref = next((c for c in b.curves if c.id == f"{q}_infinite"), None)
+        folds = [c for c in b.curves if c.id.startswith(f"{q}_fold_")]
+        if ref is None or not folds:
+            continue
+        dev, on_grid = [], []
+        for c in folds:
+            o = np.argsort(c.x)
+            sel = (ref.x >= max(mid, float(np.min(c.x)))) & (ref.x <= float(np.max(c.x)))
+            if sel.any():
+                yi = np.interp(ref.x[sel], c.x[o], c.y[o])
+                dev.append(float(np.max(np.abs(yi - ref.y[sel]) / ref.y[sel])))
+                on_grid.append((sel, yi))
+        if not dev:
+            continue
+        common = np.logical_and.reduce([g for g, _ in on_grid])
+        spread = (max(float(np.max(np.ptp(np.array([yi[common[g]] for g, yi in on_grid]), axis=0)
+                                      / np.abs(ref.y[common]))) if common.any() and len(on_grid) > 1 else 0.0, 0.0))
+        one = max(dev) < 0.01
+        b.notes.append(f"{q} (Delta/lambda >= {mid:g}): the folds of L/lambda = {', '.join(f'{r:g}' for r in lengths)} "
+                       f"differ from one another by up to {spread:.1e} (relative)"
+                       + (" and are drawn on top of one another (the last length's colour shows)" if spread < 0.01 else "")
+                       + f"; from the infinite sheet's exact {q} (black) by up to {max(dev):.1e}"
+                       + (": at the drawn accuracy they are one curve, the coloured under the black." if one else "."))
     b.notes.append("The experimental points of Fig. 7(b) (Pocivavsek et al. 2008) are not available and are not drawn.")
     b.notes.append("Below Delta_F the wrinkle amplitude A = 2k/q of the exact periodic branch is drawn (A0 = A1 = A); "
                    "above it the fold branch. A1 = |h(pi)| as in the paper (the extremum shifts from pi at higher order).")
@@ -1032,8 +1176,9 @@ def _fig08(scene, quick=False, progress=False):
     cs = {r: abs(dots[r]) * r for r in lengths}
     signs = {r: int(np.sign(dots[r])) for r in lengths}
     xs = np.linspace(0, hi, 50)
-    panels = (("paper", "paper's version: |h(+-L/2)/h(0)|, the line 0.279 Delta/lambda"),) if scene.paper_version else ()
-    panels += (("corrected", "toolkit: the signed ratio; c = |h(L/2)/h(0)| L/lambda at the dots"),)
+    panels = ((("paper", r"paper's version: $|h(\pm L/2)/h(0)|$, the line $0.279\,\Delta/\lambda$"),)
+              if scene.paper_version else ())
+    panels += (("corrected", r"toolkit: the signed ratio; $c = |h(L/2)/h(0)|\,L/\lambda$ at the dots"),)
     for key, title in panels:
         p = b.panel(key, title, r"$\Delta/\lambda$", r"$|h(\pm L/2)/h(0)|$" if key == "paper" else r"$h(\pm L/2)/h(0)$",
                     legend="upper right", xlim=(lo, hi))
@@ -1059,7 +1204,7 @@ def _fig08(scene, quick=False, progress=False):
                 b.curve(f"corrected_line_{'pos' if sg > 0 else 'neg'}", key, xs, sg * cmin * xs,
                         rf"$\pm c\,\Delta/\lambda$, c = {cmin:.4f}..{cmax:.4f} (these lengths)",
                         "c = |h(L/2)/h(0)| L/lambda at the dots", err, ek, "Delta/lambda", "h_ratio", color="k",
-                        ls=":", lw=1.0, nolegend=sg < 0)
+                        ls=":", lw=1.0, nolegend=sg != min(signs.values()))
             ymax = 1.3 * max(float(np.max(np.abs(c[:, 1]))) for c in curves.values() if c.size)
             p.ylim = (-ymax if min(signs.values()) < 0 else -0.1 * ymax, ymax if max(signs.values()) > 0 else 0.1 * ymax)
     b.notes.append("At Delta_F the boundary height is h(+-L/2)/h(0) = s_N c lambda/L with the sign "
@@ -1185,7 +1330,9 @@ def _fig10(scene, quick=False, progress=False):
         v, model, err, ek = chosen[key]
         col = _COL[j]
         sym = r"$\delta_\Delta$" if key == "delta_Delta" else r"$\delta_P$"
-        short = model.split(" (")[0]
+        short = ("series in $(\\lambda/L)^2$" if model.startswith("series") else
+                 "roots of Eqs. (def-delta), float64" if "float64" in model else
+                 "roots of Eqs. (def-delta), mpmath")
         b.curve(key, "deltas", rs, v, f"{sym}: {short}", model, err, ek, "L/lambda", key,
                 color=col, ls="none", marker="o", mfc="none", ms=4)
         deg = next(d for d, cd in enumerate(coeffs[key]) if cd != 0)
@@ -1193,7 +1340,7 @@ def _fig10(scene, quick=False, progress=False):
         asym = c * w**deg
         rel = float(np.max(np.abs(asym - v) / np.abs(v)))
         b.curve(f"{key}_asymptotic", "deltas", rs, asym,
-                f"{sym} asymptotics, Eq. (deltaDP-asymp): {sp.nsimplify(c)} (lambda/L)^{2 * deg}",
+                f"{sym} asymptotics, Eq. (deltaDP-asymp): ${sp.latex(sp.nsimplify(c))}\\,(\\lambda/L)^{{{2 * deg}}}$",
                 "leading term of the series (asymptotics.appendix_b); equals the paper's Eq. (deltaDP-asymp)", rel,
                 "max relative difference from the curve above over the range drawn", "L/lambda", key, color=col, lw=1.2)
         b.notes.append(f"{key}: {model}; error estimate {err:.1e}. The asymptotic line differs from it by up to "

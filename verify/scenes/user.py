@@ -13,9 +13,11 @@ The file holds the fields of a scene at its top level (see
 
 TOML is read with the standard library's :mod:`tomllib`, JSON with
 :mod:`json`; both only parse data.  Every field is then checked by
-:func:`verify.scenes.validate`: an unknown field, a wrong type, NaN, L <= 0,
-tolerance <= 0 or a range outside the figure's domain raises
-``ValueError`` naming the file, the field and its valid values.
+:func:`verify.scenes.validate` against the schema :data:`verify.scenes.FIELDS`
+(written out by ``python -m verify scene --help``): an unknown field, a wrong
+type, NaN, L <= 0, tolerance <= 0, a range outside the figure's domain, or a
+title or label that matplotlib cannot typeset raises ``ValueError`` naming
+the file, the field and its valid values, before anything is computed.
 """
 
 from __future__ import annotations
