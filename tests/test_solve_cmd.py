@@ -38,5 +38,22 @@ def test_solve_against_the_exact_wrinkle(capsys):
 def test_solve_errors_name_the_option(capsys):
     code, err = _run(capsys, "--L-over-lambda", "0.5", "--Delta-over-lambda", "0.1")
     assert code == 2 and "--L-over-lambda" in err
-    code, err = _run(capsys, "--L-over-lambda", "1.5", "--Delta-over-lambda", "0.1", "--model", "winkler-hinged")
-    assert code == 2 and "winkler-hinged" in err
+    code, err = _run(capsys, "--L", "3", "--Delta", "0.1")
+    assert code == 2 and "--L must lie in [6.28" in err
+    code, err = _run(capsys, "--model", "elastica", "--L-over-lambda", "2", "--Delta", "0.1")
+    assert code == 2 and "no foundation" in err and "--L and --Delta" in err
+
+
+def test_solve_other_models(capsys):
+    """Models with other substrates and ends go through the generated solver (tests/test_bvp_kernels.py checks it)."""
+    code, res = _run(capsys, "--model", "winkler-clamped", "--L-over-lambda", "3.5", "--Delta-over-lambda", "0.05")
+    assert code == 0 and res["model"]["name"] == "winkler-clamped"
+    # clamped ends: h = 0 and phi = 0 there
+    for side in ("left", "right"):
+        assert abs(res["ends"][side]["h"]) <= 1e-12 and abs(res["ends"][side]["phi"]) <= 1e-12
+    code, res = _run(capsys, "--model", "elastica", "--L", "1", "--Delta", "0.1")
+    assert code == 0 and res["index"] == 0 and res["units"]["P"] == "B / unit^2"
+    # scale covariance of a sheet without foundation: P L^2 and the shape depend on Delta/L only
+    code, res2 = _run(capsys, "--model", "elastica", "--L", "2", "--Delta", "0.2")
+    assert code == 0 and res2["P"] * 4 == pytest.approx(res["P"], rel=1e-11)
+    assert res2["max_abs_h"] == pytest.approx(2 * res["max_abs_h"], rel=1e-10)

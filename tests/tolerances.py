@@ -110,6 +110,15 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     # the amplitude: 2.2e-9 in max|h| at Delta/lambda = 0.6); a factor 10 of margin.
     ("P", "sheet-solve", "float64"): (0.0, 5e-12, "measured 5.6e-13 (55 nodes)"),
     ("max|h|", "sheet-solve", "float64"): (0.0, 2e-10, "measured 2.0e-11 (55 nodes)"),
+    # --- the solver generated from a model (verify.bvp.kernels, tests/test_bvp_kernels.py) ---
+    # The discrete flat-state loads (one element, degree 80) against the characteristic determinant at
+    # mpmath precision: measured 3.5e-14 on a foundation (L/lambda = 5.5), 2.1e-12 for the elastica (L = 1,
+    # where D^2 ~ 1e7): a factor 10 of margin.
+    ("P", "flat modes", "float64"): (2e-11, 0.0, "measured 2.1e-12 (elastica, degree 80)"),
+    # The elastica's first branch (verify.bvp.primary's grid, L = 1) against sqrt(P) L = c K(k): the target
+    # the model issue sets; measured worst 5.3e-13 (pinned), 2.8e-14 (clamped-clamped), 2.4e-13
+    # (clamped-free) over Delta/L in {0.01, 0.1, 0.5, 0.9}.
+    ("P", "elastica", "float64"): (1e-12, 0.0, "target 1e-12; measured 5.3e-13"),
     # --- the full hinged problem by Chebyshev collocation (verify.bvp.collocation) ---
     # P, Delta and max|h| against the exact periodic branch (asymptotics.wrinkle), L = 7 pi,
     # N = 100 and L = 11 pi, N = 140, Delta below the first singular point: measured worst

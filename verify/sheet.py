@@ -260,18 +260,12 @@ def _solver_state(L_over_lambda, D_over_lambda, sols, branch, n, grid_error=floa
 # the primary branch of the full problem, followed once per (length, reach) and shared by calls
 @lru_cache(maxsize=8)
 def _primary_branch(L_over_lambda: float, Delta_max_over_lambda: float, ppw: int = 36):
-    from verify.bvp import continuation as C
-    from verify.bvp.collocation import grid_for, solve
-    from verify.scenes._compute import _stop
+    from asymptotics.model import FLUID_HINGED
+    from verify.bvp.primary import primary_branch
 
     L = _to_L(L_over_lambda)
-    n = W.primary_mode(L)
-    # the grid of the scenes' full problem: one element up to 300 nodes, elements of one wavelength from 4 on
-    g = grid_for(L, ppw, symmetry="even" if L_over_lambda >= 4 else None)
-    D0 = 0.02 * math.pi**2 / L  # the start of transitions' and the scenes' continuation
-    start = solve(L, D0, N=g.p, n=n, elements=g.elements)
-    pts, _ = C.continue_branch(start, _to_L(Delta_max_over_lambda), ds_max=0.1, locate=False, anti=False, stop=_stop)
-    return start, pts, n
+    start, pts = primary_branch(FLUID_HINGED, L, _to_L(Delta_max_over_lambda), ppw)
+    return start, pts, W.primary_mode(L)
 
 
 def _newton_from(g, pts, D):

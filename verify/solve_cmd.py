@@ -1,9 +1,14 @@
 """``python -m verify solve``: the state on the primary branch of a sheet at one displacement.
 
 The primary branch is the branch born first from the flat state, followed by
-continuation in Delta (:meth:`verify.sheet.Sheet.solve`).  Lengths are given
-over lambda (``--L-over-lambda``, ``--Delta-over-lambda``) or in the model's
-length unit (``--L``, ``--Delta``: lambda/(2 pi) for a sheet on a foundation).
+continuation in Delta (:mod:`verify.bvp.primary`; for the paper's sheet
+through :meth:`verify.sheet.Sheet.solve`).  Any model the solver takes
+(energy phi'^2/2 + V(phi, h); hinged, clamped or free ends, the left end not
+free): its equations are generated from the model (:mod:`verify.bvp.kernels`).
+Lengths are given over lambda (``--L-over-lambda``, ``--Delta-over-lambda``)
+or in the model's length unit (``--L``, ``--Delta``: lambda/(2 pi) for a sheet
+on a foundation; a sheet without one, the elastica, has no lambda: give
+``--L`` and ``--Delta``, whose unit is then arbitrary, P in B per unit squared).
 """
 
 from __future__ import annotations
@@ -18,20 +23,27 @@ __all__ = ["add_parser", "main", "solve", "OPTIONS"]
 OPTIONS = (
     Option("--L-over-lambda", "L_over_lambda", float, 1.0, 25.0, unit="the wavelength lambda",
            help="sheet length L/lambda"),
-    Option("--L", "L", float, 2 * math.pi, 50 * math.pi, unit="the model's length unit lambda/(2 pi)",
+    Option("--L", "L", float, 0.0, None, lo_open=True,
+           unit="the model's length unit: lambda/(2 pi) on a foundation (then in [2 pi, 50 pi]), any without one",
            help="sheet length L"),
     Option("--Delta-over-lambda", "Delta_over_lambda", float, 0.0, None, lo_open=True, unit="lambda",
            help="imposed displacement Delta/lambda (below the length)"),
     Option("--Delta", "Delta", float, 0.0, None, lo_open=True, unit="the model's length unit",
            help="imposed displacement Delta (below the length)"),
 )
+#: --L on a foundation: the range of --L-over-lambda in the model's unit lambda/(2 pi)
+L_ON_FOUNDATION = Option("--L", "L", float, 2 * math.pi, 50 * math.pi)
 
 
 def solve(sheet, L_over_lambda: float, Delta_over_lambda: float) -> dict:
-    """The command's result for one state (keys of the JSON output)."""
+    """The command's result for one state of a sheet on a foundation (keys of the JSON output)."""
+    from asymptotics.model import FLUID_HINGED
+
     from .models_cmd import describe
     from .sheet import Sheet
 
+    if sheet != FLUID_HINGED:
+        return solve_in_units(sheet, L_over_lambda * 2 * math.pi, Delta_over_lambda * 2 * math.pi)
     st = Sheet(L_over_lambda, model=sheet).solve(Delta_over_lambda)
     return {
         "model": describe(sheet),
@@ -47,6 +59,41 @@ def solve(sheet, L_over_lambda: float, Delta_over_lambda: float) -> dict:
         "nodes": st.nodes,
         "units": {"lengths": "over lambda (max_abs_h, s_of_max_deflection from the centre, ends.h)",
                   "P": "(B rho g)^(1/2)", "energy": "(B rho g)^(1/2) lambda (so that P = dE/dDelta)",
+                  "index": "negative eigenvalues of the second variation at fixed Delta (0: stable)"},
+    }
+
+
+def solve_in_units(sheet, L: float, Delta: float) -> dict:
+    """The command's result for any model the solver takes, L and Delta in the model's unit.
+
+    On a foundation the output's lengths are over lambda = 2 pi (as for the
+    paper's sheet); without one they are in the unit of L and Delta.
+    """
+    from verify.bvp.primary import primary_state
+    from verify.bvp.stability import index
+
+    from .models_cmd import describe
+
+    sol = primary_state(sheet, L, Delta)
+    per = 2 * math.pi if sheet.has_foundation else 1.0
+    hmax, s_at = sol.max_deflection
+    unit = "lambda" if sheet.has_foundation else "the unit of --L"
+    return {
+        "model": describe(sheet),
+        **({"L_over_lambda": L / per, "Delta_over_lambda": Delta / per} if sheet.has_foundation
+           else {"L": L, "Delta": Delta}),
+        "P": float(sol.P),
+        "energy": float(sol.energy / per),
+        "index": int(index(sol)),
+        "max_abs_h": float(hmax / per),
+        "s_of_max_deflection": float(s_at / per),
+        # the grid runs from s = +L/2 (first node) down to s = -L/2 (last node)
+        "ends": {side: {"phi": float(sol.phi[j]), "h": float(sol.h[j] / per)} for side, j in (("left", -1), ("right", 0))},
+        "nodes": int(sol.g.N + 1),
+        "residual": float(sol.residual_norm),
+        "units": {"lengths": f"over {unit} (max_abs_h, s_of_max_deflection from the centre, ends.h)",
+                  "P": "(B rho g)^(1/2)" if sheet.has_foundation else "B / unit^2",
+                  "energy": ("(B rho g)^(1/2) lambda" if sheet.has_foundation else "B / unit") + " (so that P = dE/dDelta)",
                   "index": "negative eigenvalues of the second variation at fixed Delta (0: stable)"},
     }
 
@@ -68,13 +115,30 @@ def main(args) -> int:
     from asymptotics import model_text
 
     sheet = model_text.resolve(args.model, model_text.parse_params(args.param))
+    if not sheet.has_foundation:
+        if args.L_over_lambda is not None or args.Delta_over_lambda is not None:
+            raise ValueError(f"model {sheet.name!r} has no foundation, hence no lambda: give --L and --Delta "
+                             "(in any one unit of length)")
+        res = solve_in_units(sheet, args.L, args.Delta)
+        if args.json:
+            print(json.dumps(res, indent=2))
+            return 0
+        print(f"model {sheet.name}, L = {args.L:g}, Delta = {args.Delta:g} (primary branch, {res['nodes']} nodes)")
+        print(f"  P = {res['P']:.12g}  (units of B / L-unit^2)")
+        print(f"  energy = {res['energy']:.12g}  (B / L-unit)")
+        print(f"  index at fixed Delta = {res['index']}  (0: stable)")
+        print(f"  max |h| = {res['max_abs_h']:.6g} at s = {res['s_of_max_deflection']:+.4f}")
+        return 0
+    if args.L is not None:
+        L_ON_FOUNDATION.check(args.L, "--L")
     X = args.L_over_lambda if args.L_over_lambda is not None else args.L / (2 * math.pi)
     D = args.Delta_over_lambda if args.Delta_over_lambda is not None else args.Delta / (2 * math.pi)
     res = solve(sheet, X, D)
     if args.json:
         print(json.dumps(res, indent=2))
         return 0
-    print(f"model {sheet.name}, L/lambda = {X:g}, Delta/lambda = {D:g} (primary branch, mode n = {res['mode_n']}, "
+    mode = f"mode n = {res['mode_n']}, " if "mode_n" in res else ""
+    print(f"model {sheet.name}, L/lambda = {X:g}, Delta/lambda = {D:g} (primary branch, {mode}"
           f"{res['nodes']} nodes)")
     print(f"  P = {res['P']:.12g}  (units of (B rho g)^(1/2))")
     print(f"  energy = {res['energy']:.12g}  ((B rho g)^(1/2) lambda)")

@@ -1,16 +1,24 @@
-"""Chebyshev collocation for the hinged fluid-supported sheet at fixed Delta.
+"""Chebyshev collocation for a sheet model at fixed Delta (by default the paper's hinged fluid-supported sheet).
 
-The problem (units lambda = 2 pi): minimise E = 1/2 int (phi'^2 + h^2 cos phi) ds
-over s in [-L/2, L/2] subject to h' = sin phi, h(+-L/2) = 0 and
-int (1 - cos phi) ds = Delta.  With multipliers P (for Delta) and Q(s) (for
-h' = sin phi) the Euler-Lagrange equations are the second-order system
+The problem (the model's length unit; lambda = 2 pi on a foundation):
+minimise E = int e(phi, phi', h) ds, e = phi'^2/2 + V(phi, h) the model's
+density, over s in [-L/2, L/2] subject to h' = sin phi, the model's end
+conditions and int (1 - cos phi) ds = Delta.  With multipliers P (for
+Delta) and Q(s) (for h' = sin phi) the Euler-Lagrange equations are the
+second-order system
 
-    phi'' + (h^2/2 + P) sin phi + Q cos phi = 0,
+    phi'' + f(phi, h, Q, P) = 0,    f = -V_phi + P sin phi + Q cos phi,
     h' = sin phi,
-    Q' = h cos phi,
+    Q' = g(phi, h) = V_h,
 
-with the natural condition phi' = 0 (zero bending moment) and h = 0 at both
-ends, and the integral constraint closing the system for the scalar P.
+generated from the model (:mod:`verify.bvp.kernels`, where f, g and their
+derivatives are derived and printed as NumPy).  For the paper's sheet,
+V = h^2 cos(phi)/2: phi'' + (h^2/2 + P) sin phi + Q cos phi = 0 and
+Q' = h cos phi, with the natural condition phi' = 0 (zero bending moment)
+and h = 0 at both hinged ends, and the integral constraint closing the
+system for the scalar P.  Other ends replace the same rows
+(:data:`verify.bvp.kernels.END_ROWS`): a clamped end phi = 0 instead of
+phi' = 0, a free end Q = 0 instead of h = 0.
 
 Why this form rather than the fourth-order main equation: every unknown
 enters polynomially in phi, h, Q, the boundary conditions are the physical
@@ -74,6 +82,8 @@ import scipy.sparse.linalg as spla
 from scipy.special import ellipj
 
 from asymptotics._validate import check_finite, check_interval, check_positive_int
+
+from .kernels import END_ROWS, kernels
 
 __all__ = [
     "Grid",
@@ -155,6 +165,17 @@ class Grid:
     elements: int = 1
     p: int = 0
     D1: np.ndarray = field(default=None, repr=False)  # the local D on [-1, 1]
+    model: object = field(default=None, repr=False)  # the SheetModel whose equations are discretised
+
+    @property
+    def kern(self):
+        """The model's generated pointwise functions (:func:`verify.bvp.kernels.kernels`)."""
+        return kernels(self.model)
+
+    @property
+    def ends(self) -> tuple:
+        """The model's end kinds (left, right): what the replaced rows depend on."""
+        return self.kern.ends
 
     @property
     def npts(self) -> int:
@@ -175,8 +196,7 @@ class Grid:
         return divmod(int(i), self.p + 1)
 
 
-@lru_cache(maxsize=32)
-def grid(L: float, N: int, elements: int = 1) -> Grid:
+def grid(L: float, N: int, elements: int = 1, model=None) -> Grid:
     """The grid of ``elements`` Chebyshev elements of degree N on [-L/2, L/2] (cached).
 
     With ``elements=1`` (the default) this is the single grid of N+1
@@ -190,7 +210,27 @@ def grid(L: float, N: int, elements: int = 1) -> Grid:
         Degree on each element, >= 4.
     elements : int
         Number of equal elements, >= 1.
+    model : SheetModel, optional
+        The sheet model (default: the paper's, ``fluid-hinged``); its
+        equations come from :mod:`verify.bvp.kernels`.
     """
+    return _grid(L, N, elements, model_of(model))
+
+
+def model_of(model):
+    """The SheetModel ``model`` (None: the paper's); refused early if the solver cannot take it."""
+    from asymptotics.model import FLUID_HINGED, SheetModel
+
+    if model is None:
+        return FLUID_HINGED
+    if not isinstance(model, SheetModel):
+        raise ValueError(f"model must be a SheetModel (asymptotics.model), got {model!r}")
+    kernels(model)
+    return model
+
+
+@lru_cache(maxsize=32)
+def _grid(L, N, elements, model) -> Grid:
     validate(L=L)
     N = check_positive_int("N", N)
     if N < 4:
@@ -201,7 +241,7 @@ def grid(L: float, N: int, elements: int = 1) -> Grid:
     a = 2.0 / ell
     if M == 1:
         D = a * D1
-        return Grid(float(L), N, 0.5 * L * x, D, D @ D, 0.5 * L * _clencurt(N), 1, N, D1)
+        return Grid(float(L), N, 0.5 * L * x, D, D @ D, 0.5 * L * _clencurt(N), 1, N, D1, model)
     # centres ((M - 1 - 2e)/(2M)) L: exactly antisymmetric under e -> M - 1 - e
     centres = (M - 1 - 2 * np.arange(M)) / (2.0 * M) * float(L)
     s = (centres[:, None] + 0.5 * ell * x[None, :]).ravel()
@@ -209,27 +249,29 @@ def grid(L: float, N: int, elements: int = 1) -> Grid:
     D = sps.block_diag([De] * M, format="csr")
     D2 = sps.block_diag([De @ De] * M, format="csr")
     w = np.tile(0.5 * ell * _clencurt(N), M)
-    return Grid(float(L), M * (N + 1) - 1, s, D, D2, w, M, N, D1)
+    return Grid(float(L), M * (N + 1) - 1, s, D, D2, w, M, N, D1, model)
 
 
-def grid_for(L: float, points_per_wavelength: int = 36, element_wavelengths: float = 1.0, symmetry=None) -> Grid:
+def grid_for(L: float, points_per_wavelength: int = 36, element_wavelengths: float = 1.0, symmetry=None,
+             model=None) -> Grid:
     """A grid for any length: one element for short sheets, elements of ~one wavelength for long ones.
 
     Up to 300 nodes (about 8 wavelengths at 36 per wavelength) one element
     is used, as the original solver did; beyond, equal elements of about
     ``element_wavelengths`` wavelengths each, an even number of them (so
     that a symmetry class can be imposed), with the same node density.
-    With ``symmetry`` set, at least two elements.
+    With ``symmetry`` set, at least two elements.  Lengths in the model's
+    unit; a "wavelength" is 2 pi of it (lambda for a sheet on a foundation).
     """
     validate(L=L)
     check_symmetry(symmetry)
     lam = 2 * np.pi
     nodes = int(np.ceil(points_per_wavelength * L / lam))
     if nodes <= 300 and symmetry is None:
-        return grid(float(L), max(nodes, 40))
+        return grid(float(L), max(nodes, 40), 1, model)
     M = max(2, 2 * int(np.ceil(L / lam / element_wavelengths / 2)))
     p = max(8, int(np.ceil(points_per_wavelength * L / lam / M)))
-    return grid(float(L), p, M)
+    return grid(float(L), p, M, model)
 
 
 def validate(L=None, Delta=None):
@@ -306,9 +348,9 @@ def _split(g, x):
 
 
 def energy(g: Grid, x) -> float:
-    """E = 1/2 int (phi'^2 + h^2 cos phi) ds by Clenshaw-Curtis."""
+    """E = int e(phi, phi', h) ds (the model's density) by Clenshaw-Curtis."""
     phi, h, _, _ = _split(g, x)
-    return 0.5 * float(g.w @ ((g.D @ phi) ** 2 + h * h * np.cos(phi)))
+    return float(g.w @ g.kern.e(phi, np.sin(phi), np.cos(phi), g.D @ phi, h))
 
 
 # --------------------------------------------------------------------------- layout
@@ -318,6 +360,8 @@ class _Layout:
 
     rows: np.ndarray  # every replaced row (absolute)
     dphi: tuple  # (rows, a): (D phi)_a
+    phival: tuple  # (rows, a): phi_a (a clamped end)
+    Qval: tuple  # (rows, a): Q_a (a free end)
     jphi: tuple  # (rows, a, b): phi_a - phi_b
     jdphi: tuple  # (rows, a, b): (D phi)_a - (D phi)_b
     hval: tuple  # (rows, a): h_a
@@ -326,12 +370,17 @@ class _Layout:
 
 
 @lru_cache(maxsize=32)
-def _layout(M: int, p: int) -> _Layout:
+def _layout(M: int, p: int, ends: tuple = ("hinged", "hinged")) -> _Layout:
+    """The replaced rows for ``ends`` (left, right); their conditions are :data:`verify.bvp.kernels.END_ROWS`."""
     n = M * (p + 1)
     hi = lambda e: e * (p + 1)
     lo = lambda e: e * (p + 1) + p
     right = [(M - 1 - 2 * e) >= 0 for e in range(M)]  # element centre >= 0
-    dphi = [(hi(0), hi(0)), (lo(M - 1), lo(M - 1))]
+    (phi_left, hq_left), (phi_right, hq_right) = END_ROWS[ends[0]], END_ROWS[ends[1]]
+    # the phi equation's end rows: phi' = 0 (hinged, free) or phi = 0 (clamped); node 0 is s = +L/2
+    dphi, phival = [], []
+    (dphi if phi_right == "dphi" else phival).append((hi(0), hi(0)))
+    (dphi if phi_left == "dphi" else phival).append((lo(M - 1), lo(M - 1)))
     jphi, jdphi, hval, jh, jQ = [], [], [], [], []
     for e in range(M - 1):
         a, b = lo(e), hi(e + 1)
@@ -355,16 +404,20 @@ def _layout(M: int, p: int) -> _Layout:
             jQ.append((rowB, a, b))
     # h(L/2) = 0 in the Q row of element 0 (right rule); h(-L/2) = 0 in the h row (right rule,
     # one element) or in the Q row (left rule) of the last element
-    hval.append((2 * n + hi(0), hi(0)))
-    hval.append(((n + lo(M - 1)) if right[M - 1] else (2 * n + lo(M - 1)), lo(M - 1)))
+    # (Q = 0 instead at a free end, in the same row)
+    Qval = []
+    (hval if hq_right == "h" else Qval).append((2 * n + hi(0), hi(0)))
+    (hval if hq_left == "h" else Qval).append(((n + lo(M - 1)) if right[M - 1] else (2 * n + lo(M - 1)), lo(M - 1)))
 
     def arr(lst, k):
-        return tuple(np.array([t[i] for t in lst], dtype=int) for i in range(k))
+        return tuple(np.array([t[i] for t in lst], dtype=int).reshape(-1) for i in range(k))
 
-    dphi_rows = np.array([t[0] for t in dphi])
     out = _Layout(
-        rows=np.sort(np.concatenate([dphi_rows] + [np.array([t[0] for t in lst], dtype=int) for lst in (jphi, jdphi, hval, jh, jQ) if lst])),
+        rows=np.sort(np.concatenate([np.array([t[0] for t in lst], dtype=int)
+                                     for lst in (dphi, phival, Qval, jphi, jdphi, hval, jh, jQ) if lst])),
         dphi=arr(dphi, 2),
+        phival=arr(phival, 2),
+        Qval=arr(Qval, 2),
         jphi=arr(jphi, 3),
         jdphi=arr(jdphi, 3),
         hval=arr(hval, 2),
@@ -376,23 +429,35 @@ def _layout(M: int, p: int) -> _Layout:
 
 
 def _lay(g):
-    return _layout(g.elements, g.p)
+    return _layout(g.elements, g.p, g.ends)
 
 
 def residual(g: Grid, x, Delta: float) -> np.ndarray:
-    """The collocation residual F(x; Delta) (length 3(N+1) + 1) of the full problem."""
+    """The collocation residual F(x; Delta) (length 3(N+1) + 1) of the full problem.
+
+    Rows: phi'' + f, h' - sin phi, Q' - g (the model's f and g,
+    :mod:`verify.bvp.kernels`) at the nodes, the constraint last; the end
+    and interface rows replaced by their conditions.
+    """
     phi, h, Q, P = _split(g, x)
     lay = _lay(g)
+    kern = g.kern
     n = g.N + 1
     sp_, cp = np.sin(phi), np.cos(phi)
     dphi = g.D @ phi
     r = np.empty(3 * n + 1)
-    r[:n] = g.D2 @ phi + (0.5 * h * h + P) * sp_ + Q * cp
+    r[:n] = g.D2 @ phi
+    for term in kern.f_terms:
+        r[:n] += term(phi, sp_, cp, h, Q, P)
     r[n: 2 * n] = g.D @ h - sp_
-    r[2 * n: 3 * n] = g.D @ Q - h * cp
+    r[2 * n: 3 * n] = g.D @ Q - kern.g(phi, sp_, cp, h)
     r[-1] = g.w @ (1.0 - cp) - Delta
     rows, a = lay.dphi
     r[rows] = dphi[a]
+    rows, a = lay.phival
+    r[rows] = phi[a]
+    rows, a = lay.Qval
+    r[rows] = Q[a]
     rows, a, b = lay.jphi
     r[rows] = phi[a] - phi[b]
     rows, a, b = lay.jdphi
@@ -406,9 +471,9 @@ def residual(g: Grid, x, Delta: float) -> np.ndarray:
     return r
 
 
-def _special_rows(L, p, M):
+def _special_rows(L, p, M, ends):
     """The replaced rows as a sparse matrix (COO triplets); independent of x."""
-    lay = _layout(M, p)
+    lay = _layout(M, p, ends)
     n = M * (p + 1)
     De = (2.0 * M / L) * _cheb(p)[1]
 
@@ -432,27 +497,28 @@ def _special_rows(L, p, M):
             R += [row, row]
             C += [off + ai, off + bi]
             V += [1.0, -1.0]
-    for row, a in zip(*lay.hval):
-        R.append(row)
-        C.append(n + a)
-        V.append(1.0)
+    for (rows, a), off in ((lay.hval, n), (lay.phival, 0), (lay.Qval, 2 * n)):
+        for row, ai in zip(rows, a):
+            R.append(row)
+            C.append(off + ai)
+            V.append(1.0)
     m = 3 * n + 1
     return sps.coo_matrix((V, (R, C)), shape=(m, m)).tocsr()
 
 
 @lru_cache(maxsize=32)
-def _static_key(L, p, M):
-    lay = _layout(M, p)
+def _static_key(L, p, M, ends):
+    lay = _layout(M, p, ends)
     n = M * (p + 1)
     mask = np.ones(3 * n + 1)
     mask[lay.rows] = 0.0
-    S = _special_rows(L, p, M)
+    S = _special_rows(L, p, M, ends)
     return S, mask, (S.toarray() if M == 1 else None)
 
 
 def _static(g):
     """x-independent parts of the Jacobian: the replaced rows (sparse, and dense for one element), the row mask."""
-    return _static_key(g.L, g.p, g.elements)
+    return _static_key(g.L, g.p, g.elements, g.ends)
 
 
 def jacobian(g: Grid, x, sparse: bool | None = None):
@@ -469,23 +535,23 @@ def jacobian(g: Grid, x, sparse: bool | None = None):
         return Problem(g).matrix(np.asarray(x, dtype=float), force_sparse=True)
     phi, h, Q, P = _split(g, x)
     n = g.N + 1
+    kern = g.kern
     sp_, cp = np.sin(phi), np.cos(phi)
     S, mask, Sdense = _static(g)
-    d11 = (0.5 * h * h + P) * cp - Q * sp_
     D = g.D.toarray() if sps.issparse(g.D) else g.D
     D2 = g.D2.toarray() if sps.issparse(g.D2) else g.D2
     J = np.zeros((3 * n + 1, 3 * n + 1))
     I = np.arange(n)
     J[:n, :n] = D2
-    J[I, I] += d11
-    J[I, n + I] = h * sp_
-    J[I, 2 * n + I] = cp
-    J[:n, -1] = sp_
+    J[I, I] += kern.f_phi(phi, sp_, cp, h, Q, P)
+    J[I, n + I] = kern.f_h(phi, sp_, cp, h, Q, P)
+    J[I, 2 * n + I] = kern.f_Q(phi, sp_, cp, h, Q, P)
+    J[:n, -1] = kern.f_P(phi, sp_, cp, h, Q, P)
     J[n: 2 * n, n: 2 * n] = D
     J[n + I, I] = -cp
     J[2 * n: 3 * n, 2 * n: 3 * n] = D
-    J[2 * n + I, n + I] = -cp
-    J[2 * n + I, I] = h * sp_
+    J[2 * n + I, n + I] = -kern.g_h(phi, sp_, cp, h)
+    J[2 * n + I, I] = -kern.g_phi(phi, sp_, cp, h)
     J[-1, :n] = g.w * sp_
     J *= mask[:, None]
     J += S.toarray() if Sdense is None else Sdense
@@ -493,7 +559,7 @@ def jacobian(g: Grid, x, sparse: bool | None = None):
 
 
 @lru_cache(maxsize=32)
-def _entries_key(L, p, M):
+def _entries_key(L, p, M, ends=("hinged", "hinged")):
     """The COO structure (rows, cols) of the full Jacobian on a grid of several elements, and its static values.
 
     Entry groups, in order: D^2 blocks (phi rows), the diagonals of the phi
@@ -503,7 +569,7 @@ def _entries_key(L, p, M):
     """
     g = grid(L, p, M)
     n = g.N + 1
-    S, mask, _ = _static(g)
+    S, mask, _ = _static_key(L, p, M, ends)
     keep = mask[:n] > 0
     I = np.arange(n)[keep]
     D2 = g.D2.tocoo()
@@ -525,13 +591,14 @@ def _entries_key(L, p, M):
 
 
 def _entry_values(g, x):
-    _, _, st, (I, Ih, Iq) = _entries_key(g.L, g.p, g.elements)
+    _, _, st, (I, Ih, Iq) = _entries_key(g.L, g.p, g.elements, g.ends)
     phi, h, Q, P = _split(g, x)
+    kern = g.kern
     sp_, cp = np.sin(phi), np.cos(phi)
-    hs = h * sp_
-    d11 = (0.5 * h * h + P) * cp - Q * sp_
-    return np.concatenate([st["D2"], d11[I], hs[I], cp[I], sp_[I], -cp[Ih], st["Dh"], hs[Iq], -cp[Iq], st["DQ"],
-                           g.w * sp_, st["S"]])
+    a = (phi, sp_, cp, h, Q, P)
+    b = a[:4]
+    return np.concatenate([st["D2"], kern.f_phi(*a)[I], kern.f_h(*a)[I], kern.f_Q(*a)[I], kern.f_P(*a)[I], -cp[Ih],
+                           st["Dh"], -kern.g_phi(*b)[Iq], -kern.g_h(*b)[Iq], st["DQ"], g.w * sp_, st["S"]])
 
 
 _PATTERNS: dict = {}  # (L, p, elements, symmetry, part, kind) -> (pattern, selection, signs)
@@ -735,9 +802,9 @@ class Problem:
     def _pattern(self, kind):
         """(pattern, selection of full entries, signs) for kind in 'J', 'aug' (+ dDelta column + row), 'border'."""
         cache = _PATTERNS
-        key = (self.g.L, self.g.p, self.g.elements, self.symmetry, self.part, kind)
+        key = (self.g.L, self.g.p, self.g.elements, self.g.ends, self.symmetry, self.part, kind)
         if key not in cache:
-            rows, cols, _, _ = _entries_key(self.g.L, self.g.p, self.g.elements)
+            rows, cols, _, _ = _entries_key(self.g.L, self.g.p, self.g.elements, self.g.ends)
             rowpos, colpos, colsign = self._maps()
             sel = np.flatnonzero((rowpos[rows] >= 0) & (colpos[cols] >= 0))
             r, c, sg = rowpos[rows[sel]], colpos[cols[sel]], colsign[cols[sel]]
@@ -940,16 +1007,62 @@ def periodic_guess(g: Grid, Delta: float, n: int | None = None) -> np.ndarray:
     :func:`asymptotics.wrinkle.load`; Q from the phi equation.  Valid for
     any L (q = 2 n K/L adapts the wavelength to the length).
     """
+    from asymptotics.model import FLUID_HINGED
     from asymptotics.wrinkle import periodic_state
 
+    if g.model != FLUID_HINGED:
+        raise ValueError(f"periodic_guess is the exact state of the paper's sheet (fluid-hinged), not of model "
+                         f"{g.model.name!r}: use onset_guess")
     validate(L=g.L, Delta=Delta)
     st = periodic_state(Delta, g.L, n)
     u = st.q * g.s + st.shift
     sn, cn, _, _ = ellipj(u, st.k * st.k)
     phi = 2.0 * np.arcsin(st.k * sn)
     h = -(2.0 * st.k / st.q) * cn
-    Q = -(g.D2 @ phi + (0.5 * h * h + st.P) * np.sin(phi)) / np.cos(phi)
+    Q = -(g.D2 @ phi + g.kern.f(phi, np.sin(phi), np.cos(phi), h, 0.0, st.P)) / np.cos(phi)
     return np.concatenate([phi, h, Q, [st.P]])
+
+
+def flat_modes(g: Grid, count: int = 3):
+    """The flat state's lowest buckling loads on the grid and their modes: [(P, (phi, h, Q)), ...].
+
+    At phi = h = Q = 0 the Jacobian of the discrete problem (without the
+    constraint row and the P column, which vanish there) is J0 + P E, E
+    the identity on the phi rows that are collocation rows: the loads are
+    the finite real eigenvalues of the pencil J0 v = -P E v, in increasing
+    order.  An independent route to :func:`verify.references.onset.onset_loads`
+    (the characteristic determinant at mpmath precision).
+    """
+    n = g.N + 1
+    x0 = np.zeros(3 * n + 1)
+    J0 = _dense_jacobian(g, x0)[: 3 * n, : 3 * n]
+    E = (_dense_jacobian(g, np.concatenate([np.zeros(3 * n), [1.0]]))[: 3 * n, : 3 * n] - J0)
+    lam, V = sla.eig(J0, -E)
+    ok = np.isfinite(lam) & (np.abs(lam.imag) <= 1e-8 * (1 + np.abs(lam.real)))
+    order = np.argsort(lam.real[ok])
+    out = []
+    for j in order[:count]:
+        v = np.real(V[:, ok][:, j])
+        v = v / np.max(np.abs(v[:n]))
+        out.append((float(lam.real[ok][j]), (v[:n], v[n: 2 * n], v[2 * n:])))
+    return out
+
+
+def _dense_jacobian(g, x):
+    J = jacobian(g, x, sparse=False) if g.elements == 1 else jacobian(g, x, sparse=True).toarray()
+    return J
+
+
+def onset_guess(g: Grid, Delta: float, which: int = 0) -> np.ndarray:
+    """A start for Newton near the flat state: mode ``which`` of :func:`flat_modes` at amplitude sqrt(2 Delta / int phi^2).
+
+    To leading order int (1 - cos phi) = int phi^2 / 2, so the amplitude
+    gives Delta; P is the mode's load.  Any model.
+    """
+    validate(L=g.L, Delta=Delta)
+    P, (phi, h, Q) = flat_modes(g, which + 1)[which]
+    amp = np.sqrt(2.0 * Delta / float(g.w @ (phi * phi)))
+    return np.concatenate([amp * phi, amp * h, amp * Q, [P]])
 
 
 def solve(L: float, Delta: float, N: int = 200, n: int | None = None, guess=None, *, elements: int | None = None,

@@ -6,12 +6,18 @@ and c2 = h(L/2) = int sin phi = 0.  The Hessian of the Lagrangian
 E - P c1 - (multiplier) c2 on the tangent space {int sin phi dphi = 0,
 int cos phi dphi = 0} is, with dh = int cos phi dphi,
 
-    d2G = int [dphi'^2 + cos phi dh^2 - 2 h sin phi dh dphi
-               + (Q sin phi - (h^2/2 + P) cos phi) dphi^2] ds
+    d2G = int [dphi'^2 + V_hh dh^2 + 2 V_phih dh dphi
+               + (V_phiphi - P cos phi + Q sin phi) dphi^2] ds
 
-(the Q term is the curvature of the constraint h' = sin phi, Q its
-multiplier from the collocation solution).  phi' = 0 at the ends is natural
-here, so no boundary row is needed.  The form is discretised by
+for the model's energy density phi'^2/2 + V(phi, h) (the derivatives of V
+are generated from the model, :mod:`verify.bvp.kernels`; for the paper's
+V = h^2 cos(phi)/2 this is
+int [dphi'^2 + cos phi dh^2 - 2 h sin phi dh dphi + (Q sin phi - (h^2/2 + P) cos phi) dphi^2]);
+the Q term is the curvature of the constraint h' = sin phi, Q its
+multiplier from the collocation solution.  At a hinged (or free) end
+phi' = 0 is natural here, so no boundary row is needed; a clamped end adds
+the row dphi = 0 there, and a free right end drops dh(L/2) = 0 (h(-L/2) = 0
+is built into dh, so the left end must be hinged or clamped).  The form is discretised by
 Gauss-Legendre quadrature (p + 2 points per element) of the nodal
 interpolants, which integrates the products exactly and keeps the
 eigenvalues spectrally accurate, and restricted to the null
@@ -170,24 +176,36 @@ def second_variation(sol, fixed: str = "Delta"):
     if fixed not in ("Delta", "load"):
         raise ValueError(f"fixed must be 'Delta' or 'load', got {fixed!r}")
     g = sol.g
+    kern = g.kern
+    left, right = kern.ends
+    if left not in ("hinged", "clamped"):
+        raise ValueError(f"model {g.model.name!r}: the second variation takes a hinged or clamped left end "
+                         f"(h(-L/2) = 0), not {left!r}")
     phi, h, Q, P = sol.phi, sol.h, sol.Q, sol.P
     E, wq, EB, bL = _quadrature_operators(sol)
     phq, hq, Qq = E @ phi, E @ h, E @ Q
     sq, cq = np.sin(phq), np.cos(phq)
     D = g.D if sps.issparse(g.D) else sps.csr_matrix(g.D)
     ED = (E @ D).tocsr()  # block diagonal
-    a = Qq * sq - (0.5 * hq * hq + P) * cq
+    a = kern.a(phq, sq, cq, hq, Qq, P)
     dg = sps.diags
-    H = _dense(ED.T @ dg(wq) @ ED) + EB.T @ ((wq * cq)[:, None] * EB)
-    cross = _dense(E.T @ dg(wq * hq * sq) @ EB)  # E^T diag(w h sin phi) EB: the dh dphi term
+    H = _dense(ED.T @ dg(wq) @ ED) + EB.T @ ((wq * kern.V_hh(phq, sq, cq, hq))[:, None] * EB)
+    # E^T diag(w V_phih) EB: the dh dphi term (-h sin phi for the paper's sheet)
+    cross = _dense(E.T @ dg(wq * -kern.V_phih(phq, sq, cq, hq)) @ EB)
     H -= cross + cross.T
     H += _dense(E.T @ dg(wq * a) @ E)
     H = 0.5 * (H + H.T)
     W = _dense(E.T @ dg(wq) @ E)
     W = 0.5 * (W + W.T)
-    rows = [bL]  # dh(L/2) = 0
+    n = g.N + 1
+    rows = [] if right == "free" else [bL]  # dh(L/2) = 0
     if fixed == "Delta":
         rows.append(E.T @ (wq * sq))
+    for side, node in (("left", n - 1), ("right", 0)):  # node 0 is s = +L/2
+        if kern.ends[side == "right"] == "clamped":
+            r = np.zeros(n)
+            r[node] = 1.0
+            rows.append(r)
     rows += _continuity_rows(g)
     return H, W, np.array(rows)
 
