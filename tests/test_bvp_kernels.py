@@ -49,7 +49,8 @@ def test_generated_functions_are_the_models_equations(name):
     phi, h, Q = rng.standard_normal((3, 50))
     S, Cc = np.sin(phi), np.cos(phi)
     total = sum(t(phi, S, Cc, h, Q, 1.7) for t in k.f_terms)
-    np.testing.assert_allclose(total, k.f(phi, S, Cc, h, Q, 1.7), rtol=4e-16 * 8, atol=4e-16 * 8)
+    rtol, atol = tol("f terms", "kernels", "float64")
+    np.testing.assert_allclose(total, k.f(phi, S, Cc, h, Q, 1.7), rtol=rtol, atol=atol)
 
 
 @pytest.mark.parametrize("name", MODELS)
@@ -68,9 +69,8 @@ def test_generated_jacobian_against_finite_differences(name, elements):
         e = np.zeros_like(x)
         e[j] = hstep
         fd[:, j] = (C.residual(g, x + e, 0.3) - C.residual(g, x - e, 0.3)) / (2 * hstep)
-    # central differences: error ~ h^2 |F'''| (~1e-12 here) plus eps |F| / h (~1e-10 for entries of D^2 ~ 1e4)
-    scale = np.max(np.abs(Jac))
-    assert np.max(np.abs(fd - Jac)) <= 1e-9 * scale
+    rtol, _ = tol("jacobian", "finite differences", "float64")
+    assert np.max(np.abs(fd - Jac)) <= rtol * np.max(np.abs(Jac))
 
 
 @pytest.mark.parametrize("name", MODELS)

@@ -119,6 +119,11 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     # the model issue sets; measured worst 5.3e-13 (pinned), 2.8e-14 (clamped-clamped), 2.4e-13
     # (clamped-free) over Delta/L in {0.01, 0.1, 0.5, 0.9}.
     ("P", "elastica", "float64"): (1e-12, 0.0, "target 1e-12; measured 5.3e-13"),
+    # The terms of f summed in the residual's order against f in SymPy's order: two or three roundings.
+    ("f terms", "kernels", "float64"): (8 * EPS, 8 * EPS, "a few roundings of one sum"),
+    # The generated Jacobian against central differences (step 1e-6, entries up to ~1e4 from D^2), relative
+    # to the largest entry: truncation h^2 |F'''| ~ 1e-12, rounding eps / h ~ 1e-10 of it.
+    ("jacobian", "finite differences", "float64"): (1e-9, 0.0, "rounding eps/h of the largest entry"),
     # --- the full hinged problem by Chebyshev collocation (verify.bvp.collocation) ---
     # P, Delta and max|h| against the exact periodic branch (asymptotics.wrinkle), L = 7 pi,
     # N = 100 and L = 11 pi, N = 140, Delta below the first singular point: measured worst
