@@ -68,10 +68,26 @@ def test_transitions_reports_onset_and_model():
             assert _close(o["P"], w) and o["Delta_over_lambda"] == 0.0
 
 
-def test_transitions_refuses_a_model_without_the_exact_route():
+def test_transitions_of_a_model_without_the_exact_route_says_so():
+    """Another model gets the solver's singular points, labelled as such, and its exact onset loads."""
+    import json
     import subprocess
     import sys
 
-    out = subprocess.run([sys.executable, "-m", "verify", "transitions", "--model", "winkler-hinged"],
-                         capture_output=True, text=True)
-    assert out.returncode == 2 and "fluid-hinged only" in out.stderr
+    out = subprocess.run([sys.executable, "-m", "verify", "transitions", "--model", "winkler-hinged",
+                          "--L-over-lambda", "3.5", "--Delta-over-L-max", "0.05", "--json"],
+                         capture_output=True, text=True, check=True)
+    res = json.loads(out.stdout)
+    assert res["route"] == "solver" and "not certified" in res["legend"]["route"]
+    assert res["model"]["name"] == "winkler-hinged" and res["branch_class"] == "even"  # L = 7 pi: h ~ cos s
+    # the Winkler sheet's flat-state loads with hinged ends are the fluid's (same linearisation): closed form
+    with mpmath.workdps(40):
+        L = 7 * mpmath.pi
+        want = [(n * mpmath.pi / L) ** 2 + (L / (n * mpmath.pi)) ** 2 for n in (7, 8, 6)]
+        for o, w in zip(res["onset"], want):
+            assert _close(o["P"], w)
+    assert all(p["kind"] in ("branch", "fold") for p in res["singular_points"])
+    text = subprocess.run([sys.executable, "-m", "verify", "transitions", "--model", "winkler-hinged",
+                           "--L-over-lambda", "3.5", "--Delta-over-L-max", "0.05"],
+                          capture_output=True, text=True, check=True).stdout
+    assert "not certified" in text and "envelope thresholds" in text

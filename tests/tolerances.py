@@ -124,6 +124,17 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     # The generated Jacobian against central differences (step 1e-6, entries up to ~1e4 from D^2), relative
     # to the largest entry: truncation h^2 |F'''| ~ 1e-12, rounding eps / h ~ 1e-10 of it.
     ("jacobian", "finite differences", "float64"): (1e-9, 0.0, "rounding eps/h of the largest entry"),
+    # The primary branch of a model (tests/test_primary_singular.py).  Small-amplitude slope dP/d(Delta/L) by
+    # Richardson from Delta/L = 1e-3 and 5e-4: remainder O(Delta^2) ~ 1e-7 (measured 7.8e-8 fluid, 1.2e-7 Winkler).
+    ("small-amplitude slope", "solver", "float64"): (1e-6, 0.0, "O(Delta^2) remainder; measured 1.2e-7"),
+    # Singular points located by continuation (float64 solver) against the certified exact ones: the grid
+    # (36 nodes per wavelength) and the location of a determinant's sign change; measured 8.5e-13, 1.0e-11,
+    # 1.1e-10 in Delta for the three points up to Delta/L = 0.1 at L/lambda = 5.5 (grid-refinement digits 12, 11, 9).
+    ("singular Delta", "solver", "float64"): (1e-8, 0.0, "grid and location; measured <= 1.1e-10"),
+    # The exponent of the leading-order thresholds' relative error in l = lambda/L: 2 by the expansion (the next
+    # term is eps^2 ~ l^2 smaller); the band allows the O(l^2) change of the prefactor between L/lambda = 5.5
+    # and 10.5 (measured 1.99 odd, 1.93 even for the Winkler sheet).  (low, high), not (rtol, atol).
+    ("threshold rate", "solver", "float64"): (1.75, 2.25, "exponent 2 expected; measured 1.93-1.99"),
     # --- the full hinged problem by Chebyshev collocation (verify.bvp.collocation) ---
     # P, Delta and max|h| against the exact periodic branch (asymptotics.wrinkle), L = 7 pi,
     # N = 100 and L = 11 pi, N = 140, Delta below the first singular point: measured worst

@@ -145,9 +145,10 @@ def transitions(
 
     ``sheet``: the model (default the paper's, ``fluid-hinged``).  The exact
     route needs the model's exact periodic family and the fluid foundation's
-    linearisation about it: another model gets a ``ValueError`` saying so.  The
-    flat state's buckling loads (``onset``) come from
-    :func:`verify.references.onset.onset_loads`, for the model's own ends.
+    linearisation about it: another model takes :func:`solver_route` (the
+    solver's singular points, not certified).  The flat state's buckling
+    loads (``onset``) come from :func:`verify.references.onset.onset_loads`,
+    for the model's own ends.
 
     Parameters
     ----------
@@ -179,10 +180,7 @@ def transitions(
     sheet = M.FLUID_HINGED if sheet is None else sheet
     _validate(L_over_lambda, Delta_over_L_max, n_branches, branch_steps)
     if sheet != M.FLUID_HINGED:
-        raise ValueError(f"model {sheet.name!r}: the exact singular points are computed about the Jacobi wrinkle "
-                         "with the fluid foundation's linearisation (verify.references.singular), which is the "
-                         "paper's model fluid-hinged only; the general route (a high-precision base state) is not "
-                         "built yet")
+        return solver_route(sheet, L_over_lambda, Delta_over_L_max)
     PB.derive(sheet)  # the exact periodic family: declared by the model and proved for it
     if Delta_over_L_max is None:
         Delta_over_L_max = 0.2 if L_over_lambda <= 6 else min(0.2, 1.4 / L_over_lambda**2)
@@ -297,12 +295,113 @@ def transitions(
     return res
 
 
+def solver_route(sheet, L_over_lambda: float, Delta_over_L_max: float | None = None) -> dict:
+    """The transitions of a model without an exact route: the solver's singular points of its primary branch.
+
+    The singular points come from :func:`verify.bvp.primary.singular_points`
+    (float64 continuation in the branch's symmetry class, digits from a grid
+    refinement: not certified); the onset loads are exact (two mpmath
+    precisions); for a model with hinged ends, each envelope threshold of
+    :func:`asymptotics.thresholds.thresholds` (leading order, L = N pi with N
+    odd) is set beside the first solver point of its parity.
+    """
+    import sympy as sp
+
+    from asymptotics.thresholds import thresholds
+
+    from .bvp.primary import singular_points
+    from .models_cmd import describe
+    from .references.onset import onset_loads
+
+    if Delta_over_L_max is None:
+        Delta_over_L_max = 0.1  # the range over which the model issue asks for every singular point
+    L = L_over_lambda * LAMBDA
+    t0 = time.perf_counter()
+    sing = singular_points(sheet, L, Delta_over_L_max * L)
+    t1 = time.perf_counter()
+    points = [{"Delta_over_lambda": p["Delta"] / LAMBDA, "P": p["P"], "parity": p["parity"], "kind": p["kind"],
+               "grid_digits": p["digits"]} for p in sing["points"]]
+    onset = [dict(o.as_dict(), Delta_over_lambda=0.0) for o in onset_loads(sheet, L_over_lambda=str(L_over_lambda),
+                                                                             count=3)]
+    envelope = []
+    N = 2 * L_over_lambda
+    if sheet.left.kind == sheet.right.kind == "hinged" and float(N).is_integer() and int(N) % 2 == 1:
+        l_value = 1 / sp.nsimplify(L_over_lambda)
+
+        def at(expr):  # the series in l = lambda/L (whatever the symbol's assumptions) at this length
+            e = sp.sympify(expr)
+            return float(e.subs({x: l_value for x in e.free_symbols if x.name == "l"}))
+
+        unmatched = list(points)  # each threshold takes the first solver point of its parity not yet taken
+        for b in thresholds(sheet):
+            D_th, P_th = at(b["Delta_over_lambda"]), at(b["P"])
+            first = next((p for p in unmatched if p["parity"] == b["parity"]), None)
+            row = {"name": b["name"], "parity": b["parity"], "Delta_over_lambda": D_th, "P": P_th,
+                   "order": b["order"]}
+            if first is not None:
+                row["solver_rel_diff"] = first["Delta_over_lambda"] / D_th - 1
+            envelope.append(row)
+            unmatched = [p for p in unmatched if p is not first]
+    return {
+        "model": describe(sheet),
+        "L_over_lambda": L_over_lambda,
+        "route": "solver",
+        "onset": onset,
+        "Delta_over_L_max": Delta_over_L_max,
+        "branch_class": sing["class"],
+        "singular_points": points,
+        "thresholds": envelope,
+        "solver": {"nodes": sing["nodes"], "stopped": sing["stopped"]},
+        "timing": {"solver_wall_seconds": t1 - t0},
+        "units": dict(UNITS),
+        "legend": {
+            "route": "solver: no exact route for this model; the singular points are the float64 solver's "
+                     "(verify.bvp.primary.singular_points), not certified",
+            "onset": _JSON_LEGEND["onset"],
+            "branch_class": "the symmetry class (parity of h) of the primary branch, followed in it",
+            "singular_points": "singular points of the primary branch at fixed Delta, in increasing Delta: parity "
+                               "of the kernel mode dh, kind 'branch' or 'fold', grid_digits: the digits of Delta on "
+                               "which the grid and 5/4 of it agree",
+            "thresholds": "the envelope theory's thresholds (leading order in l = lambda/L) and the relative "
+                          "difference of the first solver point of the same parity (solver_rel_diff)",
+        },
+    }
+
+
+def _format_solver_route(res: dict) -> str:
+    out = [f"model {res['model']['name']}: {res['model']['description']}",
+           f"L/lambda = {res['L_over_lambda']}; primary branch in the class of {res['branch_class']} h",
+           _wrap("units: Delta/lambda, with lambda = 2 pi (B/K)^(1/4) the wavelength of the foundation of stiffness "
+                 "K (rho g for a liquid); P in units of (B K)^(1/2)", "       "),
+           "",
+           "onset: the flat state buckles at the loads",
+           "  " + ", ".join(f"P = {o['P'][:16]} ({o['parity']} h, {o['digits']:.0f} digits)" for o in res["onset"]),
+           "",
+           _wrap(f"singular points of the primary branch at fixed Delta, Delta/L <= {res['Delta_over_L_max']:.4g}, "
+                 "from the solver (float64; no exact route for this model, so not certified; grid digits: the "
+                 "agreement of two grids):", "  "),
+           f"  {'':5s}{'Delta/lambda':16s}  {'P':16s}  parity  kind    grid digits"]
+    for i, p in enumerate(res["singular_points"]):
+        d = "-" if p["grid_digits"] is None else f"{p['grid_digits']}"
+        out.append(f"  {f'[{i}]':5s}{p['Delta_over_lambda']:<16.10f}  {p['P']:<16.10f}  {p['parity']:6s}  "
+                   f"{p['kind']:6s}  {d}")
+    if res["thresholds"]:
+        out.append("")
+        out.append("envelope thresholds (leading order in lambda/L) against the first solver point of their parity:")
+        for t in res["thresholds"]:
+            diff = f"{t['solver_rel_diff']:+.3e}" if "solver_rel_diff" in t else "(no solver point)"
+            out.append(f"  {t['name']:48s} Delta/lambda = {t['Delta_over_lambda']:.6f}  solver/threshold - 1: {diff}")
+    return "\n".join(out)
+
+
 def _wrap(text: str, indent: str) -> str:
     return textwrap.fill(text, width=100, subsequent_indent=indent, break_on_hyphens=False)
 
 
 def format_text(res: dict) -> str:
     """The text output of the command for a result of :func:`transitions`."""
+    if res.get("route") == "solver":
+        return _format_solver_route(res)
     out = []
     L_over = res["L_over_lambda"]
     L_text = f"L = {2 * L_over:g} pi, commensurate" if res["commensurate"] else "incommensurate: L/pi not an integer"
@@ -375,12 +474,14 @@ def add_parser(subparsers):
                                           "Units: lengths over lambda, P in units of (B rho g)^(1/2).")
     L, D, nb, steps = OPTIONS
     L.add_to(p, 3.5)
-    D.add_to(p, None, default_text="0.2 up to L/lambda = 6, else 1.4 (lambda/L)^2")
+    D.add_to(p, None, default_text="0.2 up to L/lambda = 6, else 1.4 (lambda/L)^2; 0.1 for a model without the "
+                                   "exact route")
     nb.add_to(p, 2)
     steps.add_to(p, 30)
     p.add_argument("--model", default="fluid-hinged",
                    help="the sheet model: a built-in name (python -m verify models) or a .toml file "
-                        "(default fluid-hinged; the exact route needs the paper's model)")
+                        "(default fluid-hinged; the exact route needs the paper's model, another gets the solver's "
+                        "singular points, not certified)")
     p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                    help="set a model parameter (repeatable)")
     p.add_argument("--json", action="store_true", help="print JSON (self-describing: units and legend included)")

@@ -1030,7 +1030,11 @@ def flat_modes(g: Grid, count: int = 3):
     constraint row and the P column, which vanish there) is J0 + P E, E
     the identity on the phi rows that are collocation rows: the loads are
     the finite real eigenvalues of the pencil J0 v = -P E v, in increasing
-    order.  An independent route to :func:`verify.references.onset.onset_loads`
+    order.  E is singular (only phi rows), so the pencil has infinite
+    eigenvalues, whose eigenvectors have E v = 0; rounding can move them to
+    huge finite values (seen: -7e13 on 4 elements of degree 40), still with
+    |E v| ~ 1e-8 |v|.  A buckling mode has phi of the order of h (h' = sin phi),
+    so eigenpairs with |E v| < 1e-6 |v| are discarded.  An independent route to :func:`verify.references.onset.onset_loads`
     (the characteristic determinant at mpmath precision).
     """
     n = g.N + 1
@@ -1038,7 +1042,8 @@ def flat_modes(g: Grid, count: int = 3):
     J0 = _dense_jacobian(g, x0)[: 3 * n, : 3 * n]
     E = (_dense_jacobian(g, np.concatenate([np.zeros(3 * n), [1.0]]))[: 3 * n, : 3 * n] - J0)
     lam, V = sla.eig(J0, -E)
-    ok = np.isfinite(lam) & (np.abs(lam.imag) <= 1e-8 * (1 + np.abs(lam.real)))
+    ev = np.linalg.norm(E @ V, axis=0) / np.linalg.norm(V, axis=0)
+    ok = np.isfinite(lam) & (np.abs(lam.imag) <= 1e-8 * (1 + np.abs(lam.real))) & (ev >= 1e-6)
     order = np.argsort(lam.real[ok])
     out = []
     for j in order[:count]:

@@ -93,3 +93,56 @@ def primary_state(model, L: float, Delta: float, ppw: int = 36):
     Ds = np.array([p.Delta for p in pts])
     j = int(np.argmin(np.abs(Ds - Delta)))
     return C.newton(start.g, pts[j].y[:-1], float(Delta))
+
+
+def _located(model, L, Delta_max, ppw, symmetry):
+    from .continuation import continue_branch
+
+    g = C.grid_for(L, ppw, symmetry=symmetry, model=model)
+    D0 = start_displacement(model, L)
+    if model.name == "fluid-hinged" and model == C.model_of(None):
+        x0 = C.periodic_guess(g, D0)
+    else:
+        x0 = C.onset_guess(g, D0)
+    start = C.newton(g, x0, D0, symmetry=symmetry)
+    pts, sings = continue_branch(start, Delta_max, ds_max=0.1, locate=True, anti=True)
+    return [(sp.Delta, sp.P, sp.parity, sp.kind) for sp in sings], pts.stopped, g.N + 1
+
+
+def singular_points(model, L: float, Delta_max: float, ppw: int = 36) -> dict:
+    """The singular points of the primary branch at fixed Delta, located by the solver, with their grid digits.
+
+    The branch is followed in its own symmetry class (that of the lowest
+    flat-state mode, :func:`verify.references.onset.onset_loads`) with the
+    symmetry-breaking points located as well
+    (:func:`verify.bvp.continuation.continue_branch`), on the grid of
+    ``ppw`` nodes per wavelength and again on 5/4 of it; ``digits`` is the
+    number of digits of Delta on which the two agree.  These are float64
+    solver values (about 1e-9 at best), not certified: the certified route
+    (two mpmath precisions) exists for the paper's model only
+    (:mod:`verify.references.singular`).  Models on a foundation with
+    reflection-symmetric ends; lengths in the model's unit.
+
+    Returns ``{"points": [{"Delta", "P", "parity", "kind", "digits"}], "stopped", "nodes"}``.
+    """
+    from verify.references.onset import onset_loads
+
+    model = C.model_of(model)
+    C.validate(L=L)
+    if not model.has_foundation:
+        raise ValueError(f"model {model.name!r}: singular points of the primary branch are computed on a foundation "
+                         "(elements of one wavelength)")
+    if not C.kernels(model).reflection_symmetric:
+        raise ValueError(f"model {model.name!r}: its ends or energy are not mirror-symmetric, so the branch has no "
+                         "symmetry class to follow")
+    parity = onset_loads(model, L=L, count=1)[0].parity
+    coarse, stopped, nodes = _located(model, L, Delta_max, ppw, parity)
+    fine, _, _ = _located(model, L, Delta_max, int(math.ceil(ppw * 5 / 4)), parity)
+    out = []
+    for j, (D, P, par, kind) in enumerate(coarse):
+        digits = None
+        if j < len(fine) and fine[j][2] == par:
+            diff = abs(fine[j][0] - D) / abs(D)
+            digits = int(math.floor(-math.log10(diff))) if diff > 0 else 16
+        out.append({"Delta": D, "P": P, "parity": par, "kind": kind, "digits": digits})
+    return {"points": out, "stopped": stopped, "nodes": nodes, "class": parity}
