@@ -3,7 +3,8 @@
 ``codegen``: regenerate the stamped numeric modules of ``asymptotics/_generated/``
 (the same as ``python -m asymptotics.codegen``).
 ``texdoc``: regenerate the LaTeX derivations in ``derivations/`` (``--check``, ``--pdf DIR``;
-the same as ``python -m asymptotics.texdoc``).
+the same as ``python -m asymptotics.texdoc``); ``texdoc --model M``: one model's derivations as a
+standalone document (:mod:`asymptotics.texmodel`).
 ``thresholds``: the branches that bifurcate from the uniform wrinkle, in lambda/L
 (``--order``, ``--model``, ``--param``, ``--json``; :mod:`asymptotics.thresholds`).
 
@@ -21,7 +22,8 @@ from asymptotics._cli import Commands
 
 COMMANDS = Commands("python -m asymptotics", "The symbolic side of the toolkit: its generated code and documents.")
 COMMANDS.delegate("codegen", "asymptotics.codegen", "regenerate the numeric modules of asymptotics/_generated/")
-COMMANDS.delegate("texdoc", "asymptotics.texdoc", "regenerate the LaTeX derivations in derivations/")
+COMMANDS.delegate("texdoc", "asymptotics.texdoc",
+                  "regenerate the LaTeX derivations in derivations/ (--model M: one model's, in report/models/)")
 COMMANDS.add("asymptotics.thresholds")
 
 

@@ -1207,13 +1207,51 @@ def build_pdf(out_dir: Path | str, src_dir: Path | str = OUT_DIR, runs: int = 2)
     return out_dir / "main.pdf"
 
 
+def _model_main(args) -> int:
+    from . import model_text, texmodel
+
+    if args.check:
+        print("--check applies to derivations/, not to --model", file=sys.stderr)
+        return 2
+    try:
+        sheet = model_text.resolve(args.model, model_text.parse_params(args.param))
+    except ValueError as exc:
+        print(f"python -m {GENERATOR}: error: --model: {exc}", file=sys.stderr)
+        return 2
+    out = Path("report/models" if args.out == str(OUT_DIR) else args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / texmodel.filename(sheet)
+    _write_atomic(path, texmodel.document(sheet))
+    print(path)
+    if args.pdf:
+        exe = shutil.which("pdflatex")
+        if exe is None:
+            raise FileNotFoundError("pdflatex is not on PATH (Debian: texlive-latex-base, -latex-recommended, "
+                                    "-fonts-recommended)")
+        pdf_dir = Path(args.pdf).resolve()
+        pdf_dir.mkdir(parents=True, exist_ok=True)
+        res = subprocess.run([exe, "-interaction=nonstopmode", "-halt-on-error", f"-output-directory={pdf_dir}",
+                              path.name], cwd=path.parent, capture_output=True, text=True, check=False)
+        if res.returncode != 0:
+            raise RuntimeError(f"pdflatex failed ({res.returncode}):\n{res.stdout[-3000:]}")
+        print(pdf_dir / path.with_suffix(".pdf").name)
+    return 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog=f"python -m {GENERATOR}",
                                  description="Regenerate derivations/ (LaTeX fragments and main.tex) from the code.")
     ap.add_argument("--out", default=str(OUT_DIR), help="folder of main.tex and fragments/ (default: derivations/)")
     ap.add_argument("--check", action="store_true", help="write nothing; exit 1 if a file differs from the code")
     ap.add_argument("--pdf", metavar="DIR", help="also compile main.tex with pdflatex (twice) into DIR")
+    ap.add_argument("--model", metavar="M",
+                    help="instead: the derivations of one sheet model (a built-in name or a .toml file) as a "
+                         "standalone document model-<name>.tex in --out (default report/models)")
+    ap.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                    help="with --model: set a model parameter (repeatable)")
     args = ap.parse_args(argv)
+    if args.model is not None:
+        return _model_main(args)
     if args.check:
         bad = check(args.out)
         for rel in bad:
