@@ -13,6 +13,7 @@ import mpmath
 import pytest
 
 from asymptotics import model as M
+from tests.tolerances import tol
 from verify.references.onset import onset_loads
 
 
@@ -68,26 +69,41 @@ def test_transitions_reports_onset_and_model():
             assert _close(o["P"], w) and o["Delta_over_lambda"] == 0.0
 
 
-def test_transitions_of_a_model_without_the_exact_route_says_so():
-    """Another model gets the solver's singular points, labelled as such, and its exact onset loads."""
+@pytest.mark.slow
+def test_transitions_of_another_hinged_model_are_certified():
+    """The Winkler sheet (hinged, no exact family): its periodic branch's singular points certified at two
+    precisions, the solver's location beside each, the exact onset loads, the index on each interval."""
     import json
     import subprocess
     import sys
+
+    from verify.transitions import format_text
 
     out = subprocess.run([sys.executable, "-m", "verify", "transitions", "--model", "winkler-hinged",
                           "--L-over-lambda", "3.5", "--Delta-over-L-max", "0.05", "--json"],
                          capture_output=True, text=True, check=True)
     res = json.loads(out.stdout)
-    assert res["route"] == "solver" and "not certified" in res["legend"]["route"]
-    assert res["model"]["name"] == "winkler-hinged" and res["branch_class"] == "even"  # L = 7 pi: h ~ cos s
+    assert res["route"] == "periodic" and res["model"]["name"] == "winkler-hinged"
+    assert res["branch_class"] == "even"  # L = 7 pi: h ~ cos s about the centre
     # the Winkler sheet's flat-state loads with hinged ends are the fluid's (same linearisation): closed form
     with mpmath.workdps(40):
         L = 7 * mpmath.pi
         want = [(n * mpmath.pi / L) ** 2 + (L / (n * mpmath.pi)) ** 2 for n in (7, 8, 6)]
         for o, w in zip(res["onset"], want):
             assert _close(o["P"], w)
+    assert res["singular_points"], "no singular point up to Delta/L = 0.05"
+    rtol, _ = tol("singular Delta", "solver", "float64")
+    for p in res["singular_points"]:
+        assert p["digits"] >= 25 and p["bvp_rel_diff"] <= rtol
+    # the index grows by one at each branch point, from the stable flat-born branch
+    assert [iv["index"] for iv in res["primary_index"]][:2] == [0, 1]
+    assert "certified at two precisions" in " ".join(format_text(res).split())
+
+
+def test_transitions_of_a_clamped_model_are_the_solvers():
+    from verify.transitions import format_text, transitions
+
+    res = transitions(3.5, 0.03, sheet=M.BUILTIN["winkler-clamped"])
+    assert res["route"] == "solver" and "hinged ends" in res["why_not_periodic"]
     assert all(p["kind"] in ("branch", "fold") for p in res["singular_points"])
-    text = subprocess.run([sys.executable, "-m", "verify", "transitions", "--model", "winkler-hinged",
-                           "--L-over-lambda", "3.5", "--Delta-over-L-max", "0.05"],
-                          capture_output=True, text=True, check=True).stdout
-    assert "not certified" in text and "envelope thresholds" in text
+    assert "not certified" in " ".join(format_text(res).split())

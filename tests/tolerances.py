@@ -135,6 +135,10 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     # term is eps^2 ~ l^2 smaller); the band allows the O(l^2) change of the prefactor between L/lambda = 5.5
     # and 10.5 (measured 1.99 odd, 1.93 even for the Winkler sheet).  (low, high), not (rtol, atol).
     ("threshold rate", "solver", "float64"): (1.75, 2.25, "exponent 2 expected; measured 1.93-1.99"),
+    # Singular points of a hinged model's periodic branch (verify.references.singular_model) at 20 digits,
+    # certified against 30, against the exact Jacobi route at 30 and 45: measured 7.9e-30 in Delta, 2.2e-30 in P
+    # (the values returned are the 30-digit ones); 1e-18 is the 20-digit run's own certification, 18 digits.
+    ("singular points", "mpmath20", "mpmath"): (1e-18, 0.0, "18 certified digits; measured 7.9e-30"),
     # --- the full hinged problem by Chebyshev collocation (verify.bvp.collocation) ---
     # P, Delta and max|h| against the exact periodic branch (asymptotics.wrinkle), L = 7 pi,
     # N = 100 and L = 11 pi, N = 140, Delta below the first singular point: measured worst

@@ -295,22 +295,32 @@ def transitions(
     return res
 
 
-def solver_route(sheet, L_over_lambda: float, Delta_over_L_max: float | None = None) -> dict:
-    """The transitions of a model without an exact route: the solver's singular points of its primary branch.
+def solver_route(sheet, L_over_lambda: float, Delta_over_L_max: float | None = None, dps: int = 30) -> dict:
+    """The transitions of a model other than the paper's: certified where the branch is periodic, else the solver's.
 
-    The singular points come from :func:`verify.bvp.primary.singular_points`
-    (float64 continuation in the branch's symmetry class, digits from a grid
-    refinement: not certified); the onset loads are exact (two mpmath
-    precisions); for a model with hinged ends, each envelope threshold of
+    For hinged ends and V(phi, h) even in phi and h the primary branch is
+    periodic, and its singular points come from
+    :func:`verify.references.singular_model.singular_points` (the base state
+    integrated at mpmath precision, certified at ``dps`` and ``dps + 15``
+    digits; route ``periodic``), with the solver's own location of each
+    beside it (``bvp_Delta_over_lambda``).  Otherwise (clamped ends, ...) they
+    are the solver's (:func:`verify.bvp.primary.singular_points`: float64
+    continuation in the branch's symmetry class, digits from a grid
+    refinement, not certified; route ``solver``).  The index of the primary
+    branch on each interval comes from the solver's states at the intervals'
+    midpoints (:func:`verify.bvp.stability.index`).  The onset loads are exact
+    (two mpmath precisions); for hinged ends, each envelope threshold of
     :func:`asymptotics.thresholds.thresholds` (leading order, L = N pi with N
-    odd) is set beside the first solver point of its parity.
+    odd) is set beside the first point of its parity.
     """
     import sympy as sp
 
     from asymptotics.thresholds import thresholds
 
-    from .bvp.primary import singular_points
+    from .bvp.primary import primary_state, singular_points
+    from .bvp.stability import index
     from .models_cmd import describe
+    from .references import singular_model as SM
     from .references.onset import onset_loads
 
     if Delta_over_L_max is None:
@@ -319,8 +329,40 @@ def solver_route(sheet, L_over_lambda: float, Delta_over_L_max: float | None = N
     t0 = time.perf_counter()
     sing = singular_points(sheet, L, Delta_over_L_max * L)
     t1 = time.perf_counter()
-    points = [{"Delta_over_lambda": p["Delta"] / LAMBDA, "P": p["P"], "parity": p["parity"], "kind": p["kind"],
-               "grid_digits": p["digits"]} for p in sing["points"]]
+    solver_pts = [{"Delta_over_lambda": p["Delta"] / LAMBDA, "P": p["P"], "parity": p["parity"], "kind": p["kind"],
+                   "grid_digits": p["digits"]} for p in sing["points"]]
+    try:
+        SM.branch(sheet, repr(float(L_over_lambda)))
+        periodic = True
+    except ValueError as exc:
+        periodic, why = False, str(exc)
+    if periodic:
+        route = "periodic"
+        certified = SM.singular_points(sheet, repr(float(L_over_lambda)), Delta_over_L_max, dps=dps)
+        points = []
+        for p in certified:
+            row = {"Delta_over_lambda": float(p.Delta_over_lambda), "P": float(p.P), "parity": p.parity,
+                   "kind": "branch", "digits": p.digits, "Delta_over_lambda_exact": p.Delta_over_lambda,
+                   "P_exact": p.P, "end_angle": p.a}
+            near = [q for q in solver_pts if q["parity"] == p.parity]
+            best = min(near, key=lambda q: abs(q["Delta_over_lambda"] - row["Delta_over_lambda"]), default=None)
+            if best is not None and abs(best["Delta_over_lambda"] / row["Delta_over_lambda"] - 1) < 1e-3:
+                row["bvp_Delta_over_lambda"] = best["Delta_over_lambda"]
+                row["bvp_rel_diff"] = abs(best["Delta_over_lambda"] / row["Delta_over_lambda"] - 1)
+            points.append(row)
+    else:
+        route = "solver"
+        points = solver_pts
+    t2 = time.perf_counter()
+    edges = [0.0] + [p["Delta_over_lambda"] for p in points] + [Delta_over_L_max * L_over_lambda]
+    intervals = []
+    for a, b in zip(edges, edges[1:]):
+        mid = 0.5 * (a + b) if a > 0 else 0.5 * b
+        try:
+            idx = int(index(primary_state(sheet, L, mid * LAMBDA)))
+        except ValueError:  # beyond the solver's branch (self-contact, resolution)
+            idx = None
+        intervals.append({"from": a, "to": b, "index": idx})
     onset = [dict(o.as_dict(), Delta_over_lambda=0.0) for o in onset_loads(sheet, L_over_lambda=str(L_over_lambda),
                                                                              count=3)]
     envelope = []
@@ -345,30 +387,40 @@ def solver_route(sheet, L_over_lambda: float, Delta_over_L_max: float | None = N
     return {
         "model": describe(sheet),
         "L_over_lambda": L_over_lambda,
-        "route": "solver",
+        "route": route,
+        **({} if periodic else {"why_not_periodic": why}),
         "onset": onset,
         "Delta_over_L_max": Delta_over_L_max,
         "branch_class": sing["class"],
         "singular_points": points,
+        "primary_index": intervals,
         "thresholds": envelope,
         "solver": {"nodes": sing["nodes"], "stopped": sing["stopped"]},
-        "timing": {"solver_wall_seconds": t1 - t0},
+        "timing": {"solver_wall_seconds": t1 - t0, "periodic_wall_seconds": t2 - t1},
         "units": dict(UNITS),
         "legend": {
-            "route": "solver: no exact route for this model; the singular points are the float64 solver's "
-                     "(verify.bvp.primary.singular_points), not certified",
+            "route": "periodic: the branch is periodic (hinged ends, V even in phi and h) and its singular points "
+                     "are computed at mpmath precision about a base state integrated by Taylor series, certified "
+                     "at two precisions (digits; verify.references.singular_model), the solver's location beside "
+                     "(bvp_Delta_over_lambda); solver: the float64 solver's points "
+                     "(verify.bvp.primary.singular_points), not certified (grid_digits: two grids agree)",
+            "primary_index": "stability index at fixed Delta of the primary branch on each interval between "
+                             "the singular points (the solver's state at the midpoint; None beyond its reach)",
             "onset": _JSON_LEGEND["onset"],
             "branch_class": "the symmetry class (parity of h) of the primary branch, followed in it",
             "singular_points": "singular points of the primary branch at fixed Delta, in increasing Delta: parity "
-                               "of the kernel mode dh, kind 'branch' or 'fold', grid_digits: the digits of Delta on "
+                               "of the kernel mode dh, kind 'branch' or 'fold'; digits (route periodic): the digits "
+                               "certified at two precisions, Delta_over_lambda_exact and P_exact the decimal "
+                               "strings, end_angle phi(-L/2); grid_digits (route solver): the digits of Delta on "
                                "which the grid and 5/4 of it agree",
             "thresholds": "the envelope theory's thresholds (leading order in l = lambda/L) and the relative "
-                          "difference of the first solver point of the same parity (solver_rel_diff)",
+                          "difference of the first singular point of the same parity (solver_rel_diff)",
         },
     }
 
 
 def _format_solver_route(res: dict) -> str:
+    periodic = res["route"] == "periodic"
     out = [f"model {res['model']['name']}: {res['model']['description']}",
            f"L/lambda = {res['L_over_lambda']}; primary branch in the class of {res['branch_class']} h",
            _wrap("units: Delta/lambda, with lambda = 2 pi (B/K)^(1/4) the wavelength of the foundation of stiffness "
@@ -376,21 +428,37 @@ def _format_solver_route(res: dict) -> str:
            "",
            "onset: the flat state buckles at the loads",
            "  " + ", ".join(f"P = {o['P'][:16]} ({o['parity']} h, {o['digits']:.0f} digits)" for o in res["onset"]),
-           "",
-           _wrap(f"singular points of the primary branch at fixed Delta, Delta/L <= {res['Delta_over_L_max']:.4g}, "
-                 "from the solver (float64; no exact route for this model, so not certified; grid digits: the "
-                 "agreement of two grids):", "  "),
-           f"  {'':5s}{'Delta/lambda':16s}  {'P':16s}  parity  kind    grid digits"]
-    for i, p in enumerate(res["singular_points"]):
-        d = "-" if p["grid_digits"] is None else f"{p['grid_digits']}"
-        out.append(f"  {f'[{i}]':5s}{p['Delta_over_lambda']:<16.10f}  {p['P']:<16.10f}  {p['parity']:6s}  "
-                   f"{p['kind']:6s}  {d}")
+           ""]
+    if periodic:
+        out.append(_wrap(f"singular points of the primary (periodic) branch at fixed Delta, Delta/L <= "
+                         f"{res['Delta_over_L_max']:.4g}: base state integrated at mpmath precision, digits "
+                         "certified at two precisions; the solver's own location beside:", "  "))
+        out.append(f"  {'':5s}{'Delta/lambda':24s}  {'P':24s}  parity  digits  solver Delta/lambda")
+        for i, p in enumerate(res["singular_points"]):
+            bvp = f"{p['bvp_Delta_over_lambda']:.10f}" if "bvp_Delta_over_lambda" in p else "(not found)"
+            out.append(f"  {f'[{i}]':5s}{p['Delta_over_lambda_exact'][:24]:24s}  {p['P_exact'][:24]:24s}  "
+                       f"{p['parity']:6s}  {p['digits']:6.0f}  {bvp}")
+    else:
+        out.append(_wrap(f"singular points of the primary branch at fixed Delta, Delta/L <= "
+                         f"{res['Delta_over_L_max']:.4g}, from the solver (float64, not certified: the branch is not "
+                         f"periodic, {res.get('why_not_periodic', '')}; grid digits: the agreement of two grids):",
+                         "  "))
+        out.append(f"  {'':5s}{'Delta/lambda':16s}  {'P':16s}  parity  kind    grid digits")
+        for i, p in enumerate(res["singular_points"]):
+            d = "-" if p["grid_digits"] is None else f"{p['grid_digits']}"
+            out.append(f"  {f'[{i}]':5s}{p['Delta_over_lambda']:<16.10f}  {p['P']:<16.10f}  {p['parity']:6s}  "
+                       f"{p['kind']:6s}  {d}")
+    out.append("")
+    out.append("index of the primary branch at fixed Delta (the solver's, at each interval's midpoint):")
+    for iv in res["primary_index"]:
+        idx = "(beyond the branch's reach)" if iv["index"] is None else f"{iv['index']}"
+        out.append(f"  {iv['from']:.6f} .. {iv['to']:.6f}  {idx}")
     if res["thresholds"]:
         out.append("")
-        out.append("envelope thresholds (leading order in lambda/L) against the first solver point of their parity:")
+        out.append("envelope thresholds (leading order in lambda/L) against the first point of their parity:")
         for t in res["thresholds"]:
-            diff = f"{t['solver_rel_diff']:+.3e}" if "solver_rel_diff" in t else "(no solver point)"
-            out.append(f"  {t['name']:48s} Delta/lambda = {t['Delta_over_lambda']:.6f}  solver/threshold - 1: {diff}")
+            diff = f"{t['solver_rel_diff']:+.3e}" if "solver_rel_diff" in t else "(no point)"
+            out.append(f"  {t['name']:48s} Delta/lambda = {t['Delta_over_lambda']:.6f}  point/threshold - 1: {diff}")
     return "\n".join(out)
 
 
@@ -400,7 +468,7 @@ def _wrap(text: str, indent: str) -> str:
 
 def format_text(res: dict) -> str:
     """The text output of the command for a result of :func:`transitions`."""
-    if res.get("route") == "solver":
+    if "route" in res:  # a model other than the paper's (solver_route)
         return _format_solver_route(res)
     out = []
     L_over = res["L_over_lambda"]

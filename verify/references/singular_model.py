@@ -1,0 +1,501 @@
+r"""Singular points of any hinged model's periodic branch, at mpmath precision, certified at two precisions.
+
+:mod:`verify.references.singular` finds them for the paper's sheet about its
+exact Jacobi branch.  A model without an exact family (the Winkler sheet)
+needs its base state computed: this module integrates it at high precision,
+alongside its linearisation, by a Taylor-series method whose right-hand side
+is generated from the model (the solver's functions of
+:mod:`verify.bvp.kernels`: f, g and their derivatives, as SymPy expressions).
+
+The branch
+----------
+For an energy phi'^2/2 + V(phi, h) with V even in phi and in h, and hinged
+ends, the system
+
+    phi' = psi,  psi' = -f(phi, h, Q, P),  h' = sin phi,  Q' = g(phi, h)
+
+is reversible under (s -> -s, h -> -h): a solution through two points with
+h = 0 = psi (hinged ends) is periodic, of period 2T with T the distance
+between them.  The periodic branch of n half-waves on a sheet of length L
+has T = L/n.  It is parametrised by its end angle a = phi(-L/2); at fixed a
+the load P and the end value Q0 = Q(-L/2) solve psi(T) = h(T) = 0
+(Newton, with the derivatives from the linearised system), and
+Delta = n int_0^T (1 - cos phi) ds.
+
+The singular points
+-------------------
+The linearisation about the base state (the constrained second variation at
+sigma = 0, as in :mod:`verify.references.singular`),
+
+    dphi' = dpsi,  dpsi' = -(f_phi dphi + f_h dh + f_Q dQ + f_P dP),
+    dh' = cos phi dphi,  dQ' = g_phi dphi + g_h dh,  dP' = 0,  I' = sin phi dphi,
+
+has a 2T-periodic coefficient matrix, so its map across the sheet is
+Phi(L) = M^(n // 2), times the half-period map A when n is odd (Floquet: the
+cost does not grow with L).  Hinged ends and the Delta constraint give the
+3 x 3 determinant D(a) = det Phi(L)[(dpsi, dh, I), (dphi, dQ, dP)] of the
+fixed-Delta problem; its zeros along the branch are the singular points.  The
+parity of the kernel mode is read at the centre (dh(0) = 0: odd).
+
+Method
+------
+Taylor series of order ~1.3 dps + 12, generated online (each coefficient of
+every node of the right-hand side from the lower ones: sums, Cauchy products
+and the sin/cos recurrence), step chosen from the last coefficients so that
+the truncation is below 10^-(dps + 4), MPFR arithmetic (gmpy2).  The scan in
+a is at ``dps_scan`` digits; each sign change is refined by the secant method
+at ``dps`` and at ``dps + extra`` digits, and the agreement of the two gives
+the certified digits (the order and the steps differ between them).
+
+Units: the model's (lambda/(2 pi) on a foundation).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import gmpy2
+import mpmath
+import numpy as np
+import sympy as sp
+
+from asymptotics import model as M
+
+__all__ = ["ModelBranch", "branch", "determinant", "singular_points"]
+
+_LN10 = math.log(10.0)
+
+
+def _bits(dps):
+    return int(dps * 3.3219280948873626) + 24
+
+
+# --------------------------------------------------------------------------- the right-hand side as a program
+class _Program:
+    """Online Taylor coefficients of a few polynomials in the series of (phi, S, C, h, Q, P).
+
+    Built from SymPy expressions (``cse`` shares their subexpressions): nodes
+    are variables, constants, sums and binary products; a positive integer
+    power is a chain of products.  Anything else (a function other than
+    sin(phi), cos(phi), a negative or fractional power) is a ``ValueError``.
+    """
+
+    VARS = ("phi", "S", "C", "h", "Q", "P")
+
+    def __init__(self, exprs: dict, name: str):
+        J = M.JET
+        S, C = sp.symbols("S C", real=True)
+        syms = {J["phi"]: "phi", S: "S", C: "C", J["h"]: "h", J["Q"]: "Q", M.P: "P"}
+        rep = {sp.sin(J["phi"]): S, sp.cos(J["phi"]): C}
+        keys = list(exprs)
+        flat = [sp.expand(exprs[k]).xreplace(rep) for k in keys]
+        subs, reduced = sp.cse(flat)
+        self.nodes = []  # (kind, payload)
+        self.index = {}
+        for v in self.VARS:
+            self.index[v] = self._add(("var", v))
+        cache = {}
+
+        def build(e):
+            if e in cache:
+                return cache[e]
+            if e in syms:
+                out = self.index[syms[e]]
+            elif e in named:
+                out = named[e]
+            elif e.is_Number:
+                out = self._add(("const", e))
+            elif e.is_Add:
+                out = self._add(("add", tuple(build(a) for a in e.args)))
+            elif e.is_Mul:
+                args = [build(a) for a in e.args]
+                out = args[0]
+                for a in args[1:]:
+                    out = self._add(("mul", (out, a)))
+            elif e.is_Pow and e.exp.is_Integer and e.exp > 0:
+                base = build(e.base)
+                out = base
+                for _ in range(int(e.exp) - 1):
+                    out = self._add(("mul", (out, base)))
+            else:
+                raise ValueError(f"model {name!r}: {e} is not a polynomial in phi, sin(phi), cos(phi), h, Q and P; "
+                                 "the Taylor integrator of the singular points takes polynomials only")
+            cache[e] = out
+            return out
+
+        named = {}
+        for sym, e in subs:
+            named[sym] = build(e)
+        self.outputs = {k: build(r) for k, r in zip(keys, reduced)}
+
+    def _add(self, node):
+        self.nodes.append(node)
+        return len(self.nodes) - 1
+
+    def start(self, values: dict):
+        """Coefficient lists of every node, with the variables' order-0 values (and the constants' at this precision)."""
+        co = [[] for _ in self.nodes]
+        for v in self.VARS:
+            co[self.index[v]].append(values[v])
+        prec = gmpy2.get_context().precision
+        if getattr(self, "_const_prec", None) != prec:
+            self._consts = {i: gmpy2.mpfr(sp.Rational(pay).p) / gmpy2.mpfr(sp.Rational(pay).q)
+                            if pay.is_Rational else gmpy2.mpfr(str(sp.N(pay, int(prec / 3.3) + 10)))
+                            for i, (kind, pay) in enumerate(self.nodes) if kind == "const"}
+            self._const_prec = prec
+        return co
+
+    def step(self, co, j):
+        """Append coefficient j of every non-variable node (the variables' coefficient j already there)."""
+        zero = gmpy2.mpfr(0)
+        for i, (kind, pay) in enumerate(self.nodes):
+            if kind == "var":
+                continue
+            if kind == "const":
+                co[i].append(self._consts[i] if j == 0 else zero)
+            elif kind == "add":
+                co[i].append(sum((co[c][j] for c in pay), zero))
+            else:
+                a, b = co[pay[0]], co[pay[1]]
+                co[i].append(sum((a[t] * b[j - t] for t in range(j + 1)), zero))
+
+
+# --------------------------------------------------------------------------- the branch
+@dataclass(frozen=True)
+class ModelBranch:
+    """A hinged model's periodic branch of n half-waves on a sheet of length L (the model's unit)."""
+
+    sheet: object
+    L_over_lambda: str  # decimal text: L is formed at each working precision
+    n: int
+    program: _Program
+
+    @property
+    def L(self):
+        """L at the ambient mpmath precision."""
+        return mpmath.mpf(self.L_over_lambda) * 2 * mpmath.pi
+
+    def T(self):
+        """The half period L/n at the ambient gmpy2 precision."""
+        return gmpy2.mpfr(self.L_over_lambda) * 2 * gmpy2.const_pi() / self.n
+
+
+def _mode_number(sheet, L):
+    from verify.bvp import collocation as C
+
+    g = C.grid(float(L), max(40, int(math.ceil(8 * float(L)))), 1, sheet)
+    _, (phi, h, Q) = C.flat_modes(g, 1)[0]
+    inner = h[1:-1]
+    inner = inner[np.abs(inner) > 1e-8 * np.max(np.abs(inner))]
+    return int(np.count_nonzero(np.diff(np.sign(inner)) != 0)) + 1
+
+
+def branch(sheet, L_over_lambda, n: int | None = None) -> ModelBranch:
+    """The periodic branch of ``sheet`` (hinged ends, V even in phi and h) of n half-waves (default: the primary)."""
+    from verify.bvp.kernels import kernels
+
+    sheet = M._sheet(sheet)
+    if (sheet.left.kind, sheet.right.kind) != ("hinged", "hinged"):
+        raise ValueError(f"model {sheet.name!r}: the periodic route takes hinged ends, not "
+                         f"{sheet.left.kind}/{sheet.right.kind}")
+    k = kernels(sheet)
+    J = M.JET
+    V = k.exprs["V"]
+    for var in (J["phi"], J["h"]):
+        if sp.simplify(V - V.subs(var, -var)) != 0:
+            raise ValueError(f"model {sheet.name!r}: V must be even in {var} for the branch to be periodic")
+    text = str(L_over_lambda)
+    if n is None:
+        n = _mode_number(sheet, float(text) * 2 * math.pi)
+    exprs = {name: k.exprs[name] for name in ("f", "g", "f_phi", "f_h", "f_Q", "f_P", "g_phi", "g_h")}
+    return ModelBranch(sheet, text, int(n), _Program(exprs, sheet.name))
+
+
+def _integrate(br, y0, Z0, targets, dps):
+    """Base state y = (phi, psi, h, Q, Jd) and columns Z (6 x c) from s = 0 to each target; [(y, Z), ...]."""
+    prog = br.program
+    p = int(math.ceil(1.3 * dps)) + 12
+    tol = gmpy2.mpfr(10) ** (-(dps + 4))
+    y = list(y0)
+    Z = Z0
+    s = gmpy2.mpfr(0)
+    out = []
+    P = y0[5]
+    one = gmpy2.mpfr(1)
+    for target in targets:
+        while s < target:
+            phi, psi, h, Q, Jd = ([v] for v in y[:5])
+            S, C = [gmpy2.sin(y[0])], [gmpy2.cos(y[0])]
+            co = prog.start({"phi": y[0], "S": S[0], "C": C[0], "h": y[2], "Q": y[3], "P": P})
+            iv = prog.index
+            X = np.empty((p + 1,) + Z.shape, dtype=object)
+            X[0] = Z
+            o = prog.outputs
+            for j in range(p):
+                if j > 0:
+                    S.append(sum(t * phi[t] * C[j - t] for t in range(1, j + 1)) / j)
+                    C.append(-sum(t * phi[t] * S[j - t] for t in range(1, j + 1)) / j)
+                    co[iv["phi"]].append(phi[j])
+                    co[iv["S"]].append(S[j])
+                    co[iv["C"]].append(C[j])
+                    co[iv["h"]].append(h[j])
+                    co[iv["Q"]].append(Q[j])
+                    co[iv["P"]].append(gmpy2.mpfr(0))
+                prog.step(co, j)
+                r = one / (j + 1)
+                phi.append(psi[j] * r)
+                psi.append(-co[o["f"]][j] * r)
+                h.append(S[j] * r)
+                Q.append(co[o["g"]][j] * r)
+                Jd.append(((one if j == 0 else 0) - C[j]) * r)
+                rev = slice(j, None, -1)
+                fphi = np.array(co[o["f_phi"]][rev], dtype=object)
+                fh = np.array(co[o["f_h"]][rev], dtype=object)
+                fQ = np.array(co[o["f_Q"]][rev], dtype=object)
+                fP = np.array(co[o["f_P"]][rev], dtype=object)
+                gphi = np.array(co[o["g_phi"]][rev], dtype=object)
+                gh = np.array(co[o["g_h"]][rev], dtype=object)
+                Cr = np.array(C[rev], dtype=object)
+                Sr = np.array(S[rev], dtype=object)
+                x0, x2, x3, x4 = X[: j + 1, 0], X[: j + 1, 2], X[: j + 1, 3], X[: j + 1, 4]
+                X[j + 1, 0] = X[j, 1] * r
+                X[j + 1, 1] = -(fphi.dot(x0) + fh.dot(x2) + fQ.dot(x3) + fP.dot(x4)) * r
+                X[j + 1, 2] = Cr.dot(x0) * r
+                X[j + 1, 3] = (gphi.dot(x0) + gh.dot(x2)) * r
+                X[j + 1, 4] = X[0, 4] * 0
+                X[j + 1, 5] = Sr.dot(x0) * r
+            # step: the last two terms of the base series below tol (relative to 1 + |y|)
+            big = max(abs(c[p]) + abs(c[p - 1]) for c in (phi, psi, h, Q))
+            scale = 1 + max(abs(v) for v in y[:4])
+            hstep = (tol * scale / big) ** (one / (p - 1)) if big > 0 else target - s
+            hstep = min(hstep, target - s)
+            ys = []
+            for c in (phi, psi, h, Q, Jd):
+                acc = c[p]
+                for j in range(p - 1, -1, -1):
+                    acc = acc * hstep + c[j]
+                ys.append(acc)
+            acc = X[p]
+            for j in range(p - 1, -1, -1):
+                acc = acc * hstep + X[j]
+            y = ys + [P]
+            Z = acc
+            s = s + hstep
+            if target - s < tol:
+                s = target
+        out.append((list(y), Z))
+    return out
+
+
+def _solve_base(br, a, guess, dps):
+    """(Q0, P, Delta) of the branch state of end angle a, by Newton from ``guess`` = (Q0, P)."""
+    T = br.T()
+    Q0, P = gmpy2.mpfr(str(guess[0])), gmpy2.mpfr(str(guess[1]))
+    a = gmpy2.mpfr(str(a))
+    z = gmpy2.mpfr(0)
+    Z0 = np.array([[z, z], [z, z], [z, z], [gmpy2.mpfr(1), z], [z, gmpy2.mpfr(1)], [z, z]], dtype=object)
+    tol = gmpy2.mpfr(10) ** (-(dps - 4))
+    for _ in range(30):
+        (y, Z), = _integrate(br, [a, z, z, Q0, z, P], Z0, [T], dps)
+        r0, r1 = y[1], y[2]
+        a11, a12, a21, a22 = Z[1, 0], Z[1, 1], Z[2, 0], Z[2, 1]
+        det = a11 * a22 - a12 * a21
+        dQ = (r0 * a22 - a12 * r1) / det
+        dP = (a11 * r1 - a21 * r0) / det
+        Q0, P = Q0 - dQ, P - dP
+        if abs(dQ) + abs(dP) < tol * (1 + abs(P)):
+            (y, _), = _integrate(br, [a, z, z, Q0, z, P], Z0, [T], dps)
+            return Q0, P, y[4] * br.n
+    raise RuntimeError(f"Newton on the base state did not converge at a = {a}")
+
+
+def _maps(br, a, Q0, P, dps):
+    """The maps Phi(T/2), Phi(T), Phi(3T/2), Phi(2T) of the linearised system (6 x 6)."""
+    T = br.T()
+    z = gmpy2.mpfr(0)
+    I6 = np.array([[gmpy2.mpfr(1) if i == j else z for j in range(6)] for i in range(6)], dtype=object)
+    res = _integrate(br, [gmpy2.mpfr(str(a)), z, z, Q0, z, P], I6, [T / 2, T, 3 * T / 2, 2 * T], dps)
+    return [Z for _, Z in res]
+
+
+def _matpow(Mx, e):
+    R = np.array([[gmpy2.mpfr(1) if i == j else gmpy2.mpfr(0) for j in range(6)] for i in range(6)], dtype=object)
+    B = Mx
+    while e:
+        if e & 1:
+            R = R.dot(B)
+        e >>= 1
+        if e:
+            B = B.dot(B)
+    return R
+
+
+def _det3(B):
+    return (B[0, 0] * (B[1, 1] * B[2, 2] - B[1, 2] * B[2, 1]) - B[0, 1] * (B[1, 0] * B[2, 2] - B[1, 2] * B[2, 0])
+            + B[0, 2] * (B[1, 0] * B[2, 1] - B[1, 1] * B[2, 0]))
+
+
+ROWS, COLS = [1, 2, 5], [0, 3, 4]  # dpsi, dh, I at s = L; dphi, dQ, dP free at s = 0
+
+
+def _end_and_centre(br, maps):
+    half, A, three_half, Mp = maps
+    n = br.n
+    q, odd = divmod(n, 2)
+    Mq = _matpow(Mp, q)
+    end = A.dot(Mq) if odd else Mq
+    # the centre L/2 = n T/2 = j T + T/2 (n odd, j = (n-1)/2) or (n/2) T
+    if odd:
+        j = (n - 1) // 2
+        centre = (half if j % 2 == 0 else three_half).dot(_matpow(Mp, j // 2))
+    else:
+        j = n // 2
+        centre = (A.dot(_matpow(Mp, j // 2)) if j % 2 else _matpow(Mp, j // 2))
+    return end, centre
+
+
+def _cross(r0, r1):
+    return np.array([r0[1] * r1[2] - r0[2] * r1[1], r0[2] * r1[0] - r0[0] * r1[2], r0[0] * r1[1] - r0[1] * r1[0]],
+                    dtype=object)
+
+
+def _null_vector(B):
+    """The null vector of a 3 x 3 matrix of rank 2: the largest cross product of two of its rows."""
+    cands = [_cross(B[0], B[1]), _cross(B[0], B[2]), _cross(B[1], B[2])]
+    return max(cands, key=lambda w: max(abs(v) for v in w))
+
+
+def determinant(br, a, guess, dps):
+    """(D, Q0, P, Delta, parity) at end angle a: the fixed-Delta determinant, normalised by its columns' scale."""
+    with gmpy2.context(gmpy2.get_context(), precision=_bits(dps)):
+        Q0, P, Delta = _solve_base(br, a, guess, dps)
+        end, centre = _end_and_centre(br, _maps(br, a, Q0, P, dps))
+        B = end[np.ix_(ROWS, COLS)]
+        scale = max(abs(v) for v in B.ravel())
+        D = _det3(B / scale)
+        w = _null_vector(B)
+        z0 = np.array([gmpy2.mpfr(0)] * 6, dtype=object)
+        z0[COLS] = w
+        zc = centre.dot(z0)
+        # dh odd about the centre: dh(0) = dpsi(0) = 0 there; dh even: dphi(0) = dQ(0) = 0
+        norm = max(abs(v) for v in zc[:4])
+        e_odd, e_even = abs(zc[2]) + abs(zc[1]), abs(zc[0]) + abs(zc[3])
+        parity = "odd" if e_odd < e_even else "even"
+        if min(e_odd, e_even) > norm * gmpy2.mpfr(10) ** -6:
+            parity = "mixed"
+        return (mpmath.mpf(str(D)), mpmath.mpf(str(Q0)), mpmath.mpf(str(P)), mpmath.mpf(str(Delta)), parity)
+
+
+def _start(br, a, dps):
+    """(Q0, P) at small end angle a from the flat state's mode: P_n = k^2 + ... found as the onset load."""
+    from verify.references.onset import onset_loads
+
+    L = float(br.L_over_lambda) * 2 * math.pi
+    loads = onset_loads(br.sheet, L=L, count=4)
+    k = math.pi * br.n / L
+    # the mode of n half-waves: the onset load whose flat mode is periodic with T = L/n; for V = h^2 c(phi)/2 + ...
+    # the linearised Q' = V_hh h gives Q = (k^2 - P) phi at the end
+    best = None
+    for o in loads:
+        P = float(o.P)
+        Q0 = (k * k - P) * a
+        try:
+            with gmpy2.context(gmpy2.get_context(), precision=_bits(dps)):
+                res = _solve_base(br, a, (Q0, P), dps)
+            best = res
+            break
+        except (RuntimeError, ZeroDivisionError):
+            continue
+    if best is None:
+        raise RuntimeError(f"model {br.sheet.name!r}: no start of the periodic branch of {br.n} half-waves")
+    return best
+
+
+@dataclass(frozen=True)
+class ModelSingularPoint:
+    """One singular point of the periodic branch: end angle a, Delta, P (decimal strings), parity, digits."""
+
+    parity: str
+    a: str
+    Delta_over_lambda: str
+    P: str
+    digits: float
+
+
+def _secant(f, x0, x1, f0, f1, rtol, maxiter=30):
+    for _ in range(maxiter):
+        if f1 == f0:
+            break
+        x2 = x1 - f1 * (x1 - x0) / (f1 - f0)
+        x0, f0 = x1, f1
+        x1, f1 = x2, f(x2)
+        if abs(x1 - x0) <= rtol * abs(x1):
+            return x1
+    return x1
+
+
+def singular_points(sheet, L_over_lambda, Delta_over_L_max: float = 0.1, *, dps: int = 30, extra: int = 15,
+                    dps_scan: int = 20, scan: int = 48) -> list:
+    """Every singular point of the periodic branch with Delta/L <= ``Delta_over_L_max``, certified at two precisions.
+
+    Returns a list of :class:`ModelSingularPoint` in increasing Delta.  The
+    scan takes ``scan`` end angles up to the one of Delta_over_L_max (at
+    ``dps_scan`` digits); two zeros of D closer than one scan step would be
+    missed (the solver's route, :func:`verify.bvp.primary.singular_points`,
+    is the independent count).
+    """
+    lam = 2 * mpmath.pi
+    L = mpmath.mpf(str(L_over_lambda)) * lam
+    br = branch(sheet, L_over_lambda)
+    # the end angle of Delta_max: Delta/L ~ a^2/4 at small a; found along the scan
+    a_lo = mpmath.mpf("0.02")
+    Q0, P, _ = _start(br, float(a_lo), dps_scan)
+    guess = (Q0, P)
+    rows = []
+    a = a_lo
+    da = 2 * mpmath.sqrt(Delta_over_L_max) * 1.3 / scan
+    prev = None
+    while True:
+        with mpmath.workdps(dps_scan):
+            D, Q0, P, Delta, par = determinant(br, a, guess, dps_scan)
+        rows.append((a, D, Q0, P, Delta, par))
+        if prev is not None:  # extrapolate the next guess
+            guess = (2 * Q0 - prev[2], 2 * P - prev[3])
+        else:
+            guess = (Q0, P)
+        prev = rows[-1]
+        if Delta / L > Delta_over_L_max:
+            break
+        a += da
+    points = []
+    for (a0, D0, Qa, Pa, _, _), (a1, D1, Qb, Pb, Delta1, _) in zip(rows, rows[1:]):
+        if mpmath.sign(D0) == mpmath.sign(D1):
+            continue
+        found = []
+        for d in (dps, dps + extra):
+            with mpmath.workdps(d):
+                g = [(mpmath.mpf(Qa), mpmath.mpf(Pa))]
+
+                def f(x):
+                    D, Q, P, Dl, par = determinant(br, x, g[0], d)
+                    g[0] = (Q, P)
+                    return D
+
+                x0, x1 = mpmath.mpf(a0), mpmath.mpf(a1)
+                root = _secant(f, x0, x1, f(x0), f(x1), mpmath.mpf(10) ** (-d + 3))
+                D, Q, P, Dl, par = determinant(br, root, g[0], d)
+                found.append((root, Dl, P, par))
+        (r1, Dl1, P1, par1), (r2, Dl2, P2, par2) = found
+        with mpmath.workdps(dps + extra):
+            lam = 2 * mpmath.pi
+            digits = min(float(-mpmath.log10(abs(u / v - 1))) if u != v else dps + extra
+                         for u, v in ((r1, r2), (Dl1, Dl2), (P1, P2)))
+            if Delta1 / L <= Delta_over_L_max or Dl2 / L <= Delta_over_L_max:
+                if Dl2 / L <= Delta_over_L_max:
+                    points.append(ModelSingularPoint(par2, mpmath.nstr(r2, dps + extra),
+                                                     mpmath.nstr(Dl2 / lam, dps + extra),
+                                                     mpmath.nstr(P2, dps + extra), min(digits, dps)))
+    return points
+
+
