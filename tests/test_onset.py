@@ -100,10 +100,27 @@ def test_transitions_of_another_hinged_model_are_certified():
     assert "certified at two precisions" in " ".join(format_text(res).split())
 
 
-def test_transitions_of_a_clamped_model_are_the_solvers():
+@pytest.mark.slow
+def test_transitions_of_a_clamped_model_are_certified():
+    """Clamped ends: the symmetric branch by shooting to the centre, each point beside the solver's."""
+    from verify.transitions import transitions
+
+    res = transitions(5.5, 0.02, sheet=M.BUILTIN["winkler-clamped"])
+    assert res["route"] == "clamped"
+    rtol, _ = tol("singular Delta", "solver", "float64")
+    assert res["singular_points"] and all(p["parity"] == "odd" for p in res["singular_points"])
+    for p in res["singular_points"]:
+        assert p["digits"] >= 25 and p["bvp_rel_diff"] <= rtol
+
+
+def test_transitions_without_a_certified_route_are_the_solvers():
+    """Free ends have no certified route: the solver's points, labelled, and the reasons."""
     from verify.transitions import format_text, transitions
 
-    res = transitions(3.5, 0.03, sheet=M.BUILTIN["winkler-clamped"])
-    assert res["route"] == "solver" and "hinged ends" in res["why_not_periodic"]
+    free = M.BUILTIN["winkler-hinged"].with_ends("free", "free", name="winkler-free")
+    res = transitions(3.5, 0.02, sheet=free)
+    assert res["route"] == "solver" and "free/free" in res["why_not_certified"]
+    # the second variation takes hinged or clamped left ends: the index is not computed, and says why
+    assert all(iv["index"] is None and "left end" in iv["why"] for iv in res["primary_index"])
     assert all(p["kind"] in ("branch", "fold") for p in res["singular_points"])
     assert "not certified" in " ".join(format_text(res).split())

@@ -54,6 +54,8 @@ def test_winkler_sheet_against_the_solver():
 def test_refusals_name_the_reason():
     with pytest.raises(ValueError, match="hinged ends"):
         SM.branch(M.BUILTIN["winkler-clamped"], "5.5")
+    with pytest.raises(ValueError, match="clamped ends"):
+        SM.clamped_branch(M.BUILTIN["winkler-hinged"], "5.5")
     E = M.ENERGY_SYMBOLS
     import sympy as sp
 

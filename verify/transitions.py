@@ -296,15 +296,16 @@ def transitions(
 
 
 def solver_route(sheet, L_over_lambda: float, Delta_over_L_max: float | None = None, dps: int = 30) -> dict:
-    """The transitions of a model other than the paper's: certified where the branch is periodic, else the solver's.
+    """The transitions of a model other than the paper's: certified where a high-precision route applies, else the solver's.
 
     For hinged ends and V(phi, h) even in phi and h the primary branch is
     periodic, and its singular points come from
     :func:`verify.references.singular_model.singular_points` (the base state
-    integrated at mpmath precision, certified at ``dps`` and ``dps + 15``
-    digits; route ``periodic``), with the solver's own location of each
-    beside it (``bvp_Delta_over_lambda``).  Otherwise (clamped ends, ...) they
-    are the solver's (:func:`verify.bvp.primary.singular_points`: float64
+    integrated at mpmath precision over one period, certified at ``dps`` and
+    ``dps + 15`` digits; route ``periodic``); for clamped ends and V even in
+    phi, from :func:`verify.references.singular_model.clamped_singular_points`
+    (shooting to the centre, route ``clamped``); the solver's own location of
+    each beside it (``bvp_Delta_over_lambda``).  Otherwise they are the solver's (:func:`verify.bvp.primary.singular_points`: float64
     continuation in the branch's symmetry class, digits from a grid
     refinement, not certified; route ``solver``).  The index of the primary
     branch on each interval comes from the solver's states at the intervals'
@@ -331,19 +332,24 @@ def solver_route(sheet, L_over_lambda: float, Delta_over_L_max: float | None = N
     t1 = time.perf_counter()
     solver_pts = [{"Delta_over_lambda": p["Delta"] / LAMBDA, "P": p["P"], "parity": p["parity"], "kind": p["kind"],
                    "grid_digits": p["digits"]} for p in sing["points"]]
-    try:
-        SM.branch(sheet, repr(float(L_over_lambda)))
-        periodic = True
-    except ValueError as exc:
-        periodic, why = False, str(exc)
+    route, why = None, []
+    for name, make, find in (("periodic", SM.branch, SM.singular_points),
+                             ("clamped", SM.clamped_branch, SM.clamped_singular_points)):
+        try:
+            make(sheet, repr(float(L_over_lambda)))
+        except ValueError as exc:
+            why.append(str(exc))
+            continue
+        route = name
+        break
+    periodic = route is not None
     if periodic:
-        route = "periodic"
-        certified = SM.singular_points(sheet, repr(float(L_over_lambda)), Delta_over_L_max, dps=dps)
+        certified = find(sheet, repr(float(L_over_lambda)), Delta_over_L_max, dps=dps)
         points = []
         for p in certified:
             row = {"Delta_over_lambda": float(p.Delta_over_lambda), "P": float(p.P), "parity": p.parity,
                    "kind": "branch", "digits": p.digits, "Delta_over_lambda_exact": p.Delta_over_lambda,
-                   "P_exact": p.P, "end_angle": p.a}
+                   "P_exact": p.P, ("end_angle" if route == "periodic" else "end_curvature"): p.a}
             near = [q for q in solver_pts if q["parity"] == p.parity]
             best = min(near, key=lambda q: abs(q["Delta_over_lambda"] - row["Delta_over_lambda"]), default=None)
             if best is not None and abs(best["Delta_over_lambda"] / row["Delta_over_lambda"] - 1) < 1e-3:
@@ -359,10 +365,9 @@ def solver_route(sheet, L_over_lambda: float, Delta_over_L_max: float | None = N
     for a, b in zip(edges, edges[1:]):
         mid = 0.5 * (a + b) if a > 0 else 0.5 * b
         try:
-            idx = int(index(primary_state(sheet, L, mid * LAMBDA)))
-        except ValueError:  # beyond the solver's branch (self-contact, resolution)
-            idx = None
-        intervals.append({"from": a, "to": b, "index": idx})
+            intervals.append({"from": a, "to": b, "index": int(index(primary_state(sheet, L, mid * LAMBDA)))})
+        except ValueError as exc:  # beyond the solver's branch, or ends the second variation does not take
+            intervals.append({"from": a, "to": b, "index": None, "why": str(exc)})
     onset = [dict(o.as_dict(), Delta_over_lambda=0.0) for o in onset_loads(sheet, L_over_lambda=str(L_over_lambda),
                                                                              count=3)]
     envelope = []
@@ -388,7 +393,7 @@ def solver_route(sheet, L_over_lambda: float, Delta_over_L_max: float | None = N
         "model": describe(sheet),
         "L_over_lambda": L_over_lambda,
         "route": route,
-        **({} if periodic else {"why_not_periodic": why}),
+        **({} if periodic else {"why_not_certified": "; ".join(why)}),
         "onset": onset,
         "Delta_over_L_max": Delta_over_L_max,
         "branch_class": sing["class"],
@@ -400,12 +405,14 @@ def solver_route(sheet, L_over_lambda: float, Delta_over_L_max: float | None = N
         "units": dict(UNITS),
         "legend": {
             "route": "periodic: the branch is periodic (hinged ends, V even in phi and h) and its singular points "
-                     "are computed at mpmath precision about a base state integrated by Taylor series, certified "
-                     "at two precisions (digits; verify.references.singular_model), the solver's location beside "
-                     "(bvp_Delta_over_lambda); solver: the float64 solver's points "
+                     "are computed at mpmath precision about a base state integrated by Taylor series over one "
+                     "period, certified at two precisions (digits; verify.references.singular_model); clamped: "
+                     "the same by shooting from a clamped end to the centre (V even in phi); the solver's location "
+                     "beside (bvp_Delta_over_lambda); solver: the float64 solver's points "
                      "(verify.bvp.primary.singular_points), not certified (grid_digits: two grids agree)",
             "primary_index": "stability index at fixed Delta of the primary branch on each interval between "
-                             "the singular points (the solver's state at the midpoint; None beyond its reach)",
+                             "the singular points (the solver's state at the midpoint; None, with why, where it "
+                             "cannot be computed)",
             "onset": _JSON_LEGEND["onset"],
             "branch_class": "the symmetry class (parity of h) of the primary branch, followed in it",
             "singular_points": "singular points of the primary branch at fixed Delta, in increasing Delta: parity "
@@ -420,7 +427,7 @@ def solver_route(sheet, L_over_lambda: float, Delta_over_L_max: float | None = N
 
 
 def _format_solver_route(res: dict) -> str:
-    periodic = res["route"] == "periodic"
+    periodic = res["route"] in ("periodic", "clamped")
     out = [f"model {res['model']['name']}: {res['model']['description']}",
            f"L/lambda = {res['L_over_lambda']}; primary branch in the class of {res['branch_class']} h",
            _wrap("units: Delta/lambda, with lambda = 2 pi (B/K)^(1/4) the wavelength of the foundation of stiffness "
@@ -430,8 +437,9 @@ def _format_solver_route(res: dict) -> str:
            "  " + ", ".join(f"P = {o['P'][:16]} ({o['parity']} h, {o['digits']:.0f} digits)" for o in res["onset"]),
            ""]
     if periodic:
-        out.append(_wrap(f"singular points of the primary (periodic) branch at fixed Delta, Delta/L <= "
-                         f"{res['Delta_over_L_max']:.4g}: base state integrated at mpmath precision, digits "
+        how = "over one period" if res["route"] == "periodic" else "from a clamped end to the centre"
+        out.append(_wrap(f"singular points of the primary ({res['route']}) branch at fixed Delta, Delta/L <= "
+                         f"{res['Delta_over_L_max']:.4g}: base state integrated at mpmath precision {how}, digits "
                          "certified at two precisions; the solver's own location beside:", "  "))
         out.append(f"  {'':5s}{'Delta/lambda':24s}  {'P':24s}  parity  digits  solver Delta/lambda")
         for i, p in enumerate(res["singular_points"]):
@@ -440,8 +448,8 @@ def _format_solver_route(res: dict) -> str:
                        f"{p['parity']:6s}  {p['digits']:6.0f}  {bvp}")
     else:
         out.append(_wrap(f"singular points of the primary branch at fixed Delta, Delta/L <= "
-                         f"{res['Delta_over_L_max']:.4g}, from the solver (float64, not certified: the branch is not "
-                         f"periodic, {res.get('why_not_periodic', '')}; grid digits: the agreement of two grids):",
+                         f"{res['Delta_over_L_max']:.4g}, from the solver (float64, not certified: "
+                         f"{res.get('why_not_certified', '')}; grid digits: the agreement of two grids):",
                          "  "))
         out.append(f"  {'':5s}{'Delta/lambda':16s}  {'P':16s}  parity  kind    grid digits")
         for i, p in enumerate(res["singular_points"]):
@@ -451,7 +459,7 @@ def _format_solver_route(res: dict) -> str:
     out.append("")
     out.append("index of the primary branch at fixed Delta (the solver's, at each interval's midpoint):")
     for iv in res["primary_index"]:
-        idx = "(beyond the branch's reach)" if iv["index"] is None else f"{iv['index']}"
+        idx = f"(not computed: {iv['why']})" if iv["index"] is None else f"{iv['index']}"
         out.append(f"  {iv['from']:.6f} .. {iv['to']:.6f}  {idx}")
     if res["thresholds"]:
         out.append("")

@@ -136,6 +136,9 @@ def singular_points(model, L: float, Delta_max: float, ppw: int = 36) -> dict:
         raise ValueError(f"model {model.name!r}: its ends or energy are not mirror-symmetric, so the branch has no "
                          "symmetry class to follow")
     parity = onset_loads(model, L=L, count=1)[0].parity
+    if parity not in ("even", "odd"):
+        raise ValueError(f"model {model.name!r}: its flat-state mode has no parity ({parity!r}), so the branch has "
+                         "no symmetry class to follow")
     coarse, stopped, nodes = _located(model, L, Delta_max, ppw, parity)
     fine, _, _ = _located(model, L, Delta_max, int(math.ceil(ppw * 5 / 4)), parity)
     out = []

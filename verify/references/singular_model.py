@@ -266,9 +266,15 @@ def _integrate(br, y0, Z0, targets, dps):
                 X[j + 1, 4] = X[0, 4] * 0
                 X[j + 1, 5] = Sr.dot(x0) * r
             # step: the last two terms of the base series below tol (relative to 1 + |y|)
+            # and those of the linearised columns (relative to their size): the flat state has no base series
+            # to measure, and the columns can need shorter steps than the base
             big = max(abs(c[p]) + abs(c[p - 1]) for c in (phi, psi, h, Q))
             scale = 1 + max(abs(v) for v in y[:4])
             hstep = (tol * scale / big) ** (one / (p - 1)) if big > 0 else target - s
+            bigZ = max(abs(u) + abs(v) for u, v in zip(X[p].ravel(), X[p - 1].ravel()))
+            scaleZ = max(abs(v) for v in Z.ravel())
+            if bigZ > 0:
+                hstep = min(hstep, (tol * scaleZ / bigZ) ** (one / (p - 1)))
             hstep = min(hstep, target - s)
             ys = []
             for c in (phi, psi, h, Q, Jd):
@@ -423,6 +429,29 @@ class ModelSingularPoint:
     digits: float
 
 
+def _illinois(f, a, b, fa, fb, rtol, maxiter=200):
+    """A root of f in [a, b] (f(a) f(b) < 0) by the Illinois method: bracketed, superlinear."""
+    side = 0
+    for _ in range(maxiter):
+        c = (a * fb - b * fa) / (fb - fa)
+        fc = f(c)
+        if fc == 0 or abs(b - a) <= rtol * abs(c):
+            return c
+        if mpmath.sign(fc) == mpmath.sign(fb):
+            b, fb = c, fc
+            if side == -1:
+                fa /= 2
+            side = -1
+        else:
+            a, fa = c, fc
+            if side == 1:
+                fb /= 2
+            side = 1
+        if abs(b - a) <= rtol * abs(c):
+            return c
+    raise RuntimeError(f"the Illinois method did not converge in [{a}, {b}]")
+
+
 def _secant(f, x0, x1, f0, f1, rtol, maxiter=30):
     for _ in range(maxiter):
         if f1 == f0:
@@ -499,3 +528,160 @@ def singular_points(sheet, L_over_lambda, Delta_over_L_max: float = 0.1, *, dps:
     return points
 
 
+
+
+# --------------------------------------------------------------------------- clamped ends: shooting to the centre
+def clamped_branch(sheet, L_over_lambda) -> ModelBranch:
+    """The symmetric primary branch of a clamped-clamped model with V even in phi (shooting to the centre).
+
+    With both ends clamped the branch is not periodic, but it is symmetric
+    about the centre (s -> -s, phi -> -phi, Q -> -Q, h -> h, a symmetry when
+    V is even in phi): from the left end (phi = h = 0, unknown phi' = b,
+    Q0 and P) the base state reaches phi = Q = 0 at s = L/2.  The branch is
+    parametrised by b; ``n`` is 0 (not a count of half-waves).
+    """
+    from verify.bvp.kernels import kernels
+
+    sheet = M._sheet(sheet)
+    if (sheet.left.kind, sheet.right.kind) != ("clamped", "clamped"):
+        raise ValueError(f"model {sheet.name!r}: the clamped route takes clamped ends, not "
+                         f"{sheet.left.kind}/{sheet.right.kind}")
+    k = kernels(sheet)
+    V = k.exprs["V"]
+    phi = M.JET["phi"]
+    if sp.simplify(V - V.subs(phi, -phi)) != 0:
+        raise ValueError(f"model {sheet.name!r}: V must be even in phi for the branch to be symmetric")
+    exprs = {name: k.exprs[name] for name in ("f", "g", "f_phi", "f_h", "f_Q", "f_P", "g_phi", "g_h")}
+    return ModelBranch(sheet, str(L_over_lambda), 0, _Program(exprs, sheet.name))
+
+
+def _half(br):
+    return gmpy2.mpfr(br.L_over_lambda) * gmpy2.const_pi()  # L/2 = (L/lambda) pi
+
+
+def _solve_clamped(br, Delta, guess, dps):
+    """(b, Q0, P) of the symmetric clamped state of displacement Delta, by Newton from ``guess`` = (b, Q0, P).
+
+    Conditions phi(L/2) = Q(L/2) = 0 and 2 int_0^(L/2) (1 - cos phi) = Delta; the derivatives are the
+    linearised system's columns dpsi0, dQ0, dP (the constraint's is twice its running integral I).  The
+    displacement, not the end curvature b, is the parameter: b is not monotonic along the branch.
+    """
+    z, one = gmpy2.mpfr(0), gmpy2.mpfr(1)
+    b, Q0, P = (gmpy2.mpfr(str(v)) for v in guess)
+    Delta = gmpy2.mpfr(str(Delta))
+    Z0 = np.array([[z, z, z], [one, z, z], [z, z, z], [z, one, z], [z, z, one], [z, z, z]], dtype=object)
+    tol = gmpy2.mpfr(10) ** (-(dps - 4))
+    for _ in range(30):
+        (y, Z), = _integrate(br, [z, b, z, Q0, z, P], Z0, [_half(br)], dps)
+        r = np.array([y[0], y[3], 2 * y[4] - Delta], dtype=object)
+        A = np.array([Z[0], Z[3], 2 * Z[5]], dtype=object)
+        det = _det3(A)
+        if det == 0:
+            break
+        step = []
+        for c in range(3):  # Cramer's rule
+            Ac = A.copy()
+            Ac[:, c] = r
+            step.append(_det3(Ac) / det)
+        b, Q0, P = b - step[0], Q0 - step[1], P - step[2]
+        if sum(abs(v) for v in step) < tol * (1 + abs(P)):
+            return b, Q0, P
+    raise RuntimeError(f"Newton on the clamped base state did not converge at Delta = {Delta}")
+
+
+# the class with the branch's symmetry (dh even: dphi = dQ = 0 and half the constraint at the centre) carries dP;
+# the other (dh odd: dh = dpsi = 0 at the centre) has dP = 0.  Free at the clamped end: dpsi, dQ (and dP).
+_CLAMPED = {"even": ([0, 3, 5], [1, 3, 4]), "odd": ([2, 1], [1, 3])}
+
+
+def clamped_determinants(br, Delta, guess, dps):
+    """({parity: D}, (b, Q0, P)) at displacement Delta; each D normalised by its matrix's largest entry."""
+    with gmpy2.context(gmpy2.get_context(), precision=_bits(dps)):
+        b, Q0, P = _solve_clamped(br, Delta, guess, dps)
+        z = gmpy2.mpfr(0)
+        I6 = np.array([[gmpy2.mpfr(1) if i == j else z for j in range(6)] for i in range(6)], dtype=object)
+        (_, Phi), = _integrate(br, [z, gmpy2.mpfr(str(b)), z, Q0, z, P], I6, [_half(br)], dps)
+        out = {}
+        for parity, (rows, cols) in _CLAMPED.items():
+            B = Phi[np.ix_(rows, cols)]
+            B = B / max(abs(v) for v in B.ravel())
+            out[parity] = mpmath.mpf(str(_det3(B) if len(rows) == 3 else B[0, 0] * B[1, 1] - B[0, 1] * B[1, 0]))
+        return out, tuple(mpmath.mpf(str(v)) for v in (b, Q0, P))
+
+
+def _clamped_start(br, Delta, dps):
+    """(b, Q0, P) at a small displacement: the lowest even onset load and its flat mode, scaled to Delta."""
+    from verify.references.onset import onset_loads
+
+    L = float(br.L_over_lambda) * 2 * math.pi
+    even = [o for o in onset_loads(br.sheet, L=L, count=4) if o.parity == "even"]
+    if not even:
+        raise RuntimeError(f"model {br.sheet.name!r}: no even flat-state mode among the lowest four")
+    P = mpmath.mpf(even[0].P)
+    with gmpy2.context(gmpy2.get_context(), precision=_bits(dps)):
+        z, one = gmpy2.mpfr(0), gmpy2.mpfr(1)
+        Z0 = np.array([[z, z], [one, z], [z, z], [z, one], [z, z], [z, z]], dtype=object)
+        (_, Z), = _integrate(br, [z, z, z, z, z, gmpy2.mpfr(str(P))], Z0, [_half(br)], dps)
+        # the flat kernel (dpsi0, dQ0) with dphi = dQ = 0 at the centre: Q0 = ratio b
+        ratio = -Z[0, 0] / Z[0, 1]
+        # its displacement at b = 1 (to second order): 2 int_0^(L/2) phi^2 / 2, phi from a unit-b linear shot
+        Zc = np.array([[z], [one], [z], [ratio], [z], [z]], dtype=object)
+        prog_b = gmpy2.mpfr("1e-8")
+        (y, _), = _integrate(br, [z, prog_b, z, ratio * prog_b, z, gmpy2.mpfr(str(P))], Zc, [_half(br)], dps)
+        per_b2 = 2 * y[4] / prog_b**2
+        b = gmpy2.sqrt(gmpy2.mpfr(str(Delta)) / per_b2)
+        return _solve_clamped(br, Delta, (b, ratio * b, P), dps)
+
+
+def clamped_singular_points(sheet, L_over_lambda, Delta_over_L_max: float = 0.1, *, dps: int = 30, extra: int = 15,
+                            dps_scan: int = 20, scan: int = 48) -> list:
+    """The singular points of a clamped model's symmetric primary branch, certified at two precisions.
+
+    Each parity class has its own determinant (:data:`_CLAMPED`), so the
+    parity of each point is that of the determinant that vanishes.  The scan
+    is in Delta, ``scan`` equal steps up to ``Delta_over_L_max`` L (the
+    branch is followed by Newton in (b, Q0, P) from the previous state,
+    extrapolated); ``a`` of each point is its end curvature b.
+    """
+    L_lam = mpmath.mpf(str(L_over_lambda))
+    br = clamped_branch(sheet, L_over_lambda)
+    with mpmath.workdps(dps_scan):
+        L = 2 * mpmath.pi * L_lam
+        Ds_grid = [L * Delta_over_L_max * mpmath.mpf(i) / scan for i in range(1, scan + 1)]
+        guess = _clamped_start(br, Ds_grid[0], dps_scan)
+    rows, prev = [], None
+    for Dl in Ds_grid:
+        with mpmath.workdps(dps_scan):
+            dets, state = clamped_determinants(br, Dl, guess, dps_scan)
+        rows.append((Dl, dets, state))
+        guess = tuple(2 * u - v for u, v in zip(state, prev)) if prev is not None else state
+        prev = state
+    points = []
+    for (D0, d0, st0), (D1, d1, _) in zip(rows, rows[1:]):
+        for parity in ("odd", "even"):
+            if mpmath.sign(d0[parity]) == mpmath.sign(d1[parity]):
+                continue
+            found = []
+            for d in (dps, dps + extra):
+                with mpmath.workdps(d):
+                    g = [tuple(mpmath.mpf(v) for v in st0)]
+
+                    def f(x, parity=parity, g=g, d=d):
+                        dets, st = clamped_determinants(br, x, g[0], d)
+                        g[0] = st
+                        return dets[parity]
+
+                    x0, x1 = mpmath.mpf(D0), mpmath.mpf(D1)
+                    root = _illinois(f, x0, x1, f(x0), f(x1), mpmath.mpf(10) ** (-d + 3))
+                    _, st = clamped_determinants(br, root, g[0], d)
+                    found.append((root, st[0], st[2]))
+            (r1, b1, P1), (r2, b2, P2) = found
+            with mpmath.workdps(dps + extra):
+                lam = 2 * mpmath.pi
+                # Delta and P (the end curvature b passes through 0 along a clamped branch: no relative digits)
+                digits = min(float(-mpmath.log10(abs(u / v - 1))) if u != v else dps + extra
+                             for u, v in ((r1, r2), (P1, P2)))
+                points.append(ModelSingularPoint(parity, mpmath.nstr(b2, dps + extra), mpmath.nstr(r2 / lam, dps + extra),
+                                                 mpmath.nstr(P2, dps + extra), min(digits, dps)))
+    points.sort(key=lambda p: mpmath.mpf(p.Delta_over_lambda))
+    return points
