@@ -62,13 +62,10 @@ import sympy as sp
 
 from asymptotics import model as M
 
+from .singular import _bits, _illinois, _matpow
+
 __all__ = ["ModelBranch", "branch", "determinant", "singular_points"]
 
-_LN10 = math.log(10.0)
-
-
-def _bits(dps):
-    return int(dps * 3.3219280948873626) + 24
 
 
 # --------------------------------------------------------------------------- the right-hand side as a program
@@ -325,18 +322,6 @@ def _maps(br, a, Q0, P, dps):
     return [Z for _, Z in res]
 
 
-def _matpow(Mx, e):
-    R = np.array([[gmpy2.mpfr(1) if i == j else gmpy2.mpfr(0) for j in range(6)] for i in range(6)], dtype=object)
-    B = Mx
-    while e:
-        if e & 1:
-            R = R.dot(B)
-        e >>= 1
-        if e:
-            B = B.dot(B)
-    return R
-
-
 def _det3(B):
     return (B[0, 0] * (B[1, 1] * B[2, 2] - B[1, 2] * B[2, 1]) - B[0, 1] * (B[1, 0] * B[2, 2] - B[1, 2] * B[2, 0])
             + B[0, 2] * (B[1, 0] * B[2, 1] - B[1, 1] * B[2, 0]))
@@ -427,29 +412,6 @@ class ModelSingularPoint:
     Delta_over_lambda: str
     P: str
     digits: float
-
-
-def _illinois(f, a, b, fa, fb, rtol, maxiter=200):
-    """A root of f in [a, b] (f(a) f(b) < 0) by the Illinois method: bracketed, superlinear."""
-    side = 0
-    for _ in range(maxiter):
-        c = (a * fb - b * fa) / (fb - fa)
-        fc = f(c)
-        if fc == 0 or abs(b - a) <= rtol * abs(c):
-            return c
-        if mpmath.sign(fc) == mpmath.sign(fb):
-            b, fb = c, fc
-            if side == -1:
-                fa /= 2
-            side = -1
-        else:
-            a, fa = c, fc
-            if side == 1:
-                fb /= 2
-            side = 1
-        if abs(b - a) <= rtol * abs(c):
-            return c
-    raise RuntimeError(f"the Illinois method did not converge in [{a}, {b}]")
 
 
 def _secant(f, x0, x1, f0, f1, rtol, maxiter=30):
@@ -672,7 +634,7 @@ def clamped_singular_points(sheet, L_over_lambda, Delta_over_L_max: float = 0.1,
                         return dets[parity]
 
                     x0, x1 = mpmath.mpf(D0), mpmath.mpf(D1)
-                    root = _illinois(f, x0, x1, f(x0), f(x1), mpmath.mpf(10) ** (-d + 3))
+                    root, _ = _illinois(f, x0, x1, f(x0), f(x1), mpmath.mpf(10) ** (-d + 3))
                     _, st = clamped_determinants(br, root, g[0], d)
                     found.append((root, st[0], st[2]))
             (r1, b1, P1), (r2, b2, P2) = found
