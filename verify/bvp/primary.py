@@ -65,10 +65,10 @@ def primary_branch(model, L: float, Delta_max: float, ppw: int = 36):
     C.validate(L=L)
     g = _grid(model, L, ppw)
     D0 = start_displacement(model, L)
-    if model == FLUID_HINGED:
+    if model == FLUID_HINGED:  # as the scenes and transitions start it (the mode by primary_mode)
         start = C.solve(L, D0, N=g.p, n=W.primary_mode(L), elements=g.elements)
     else:
-        start = C.newton(g, C.onset_guess(g, D0), D0)
+        start = C.newton(g, _start_guess(model, g, D0), D0)
     stop = _stop if model.has_foundation else None
     pts, _ = continue_branch(start, Delta_max, ds_max=0.1 if model.has_foundation else 0.02 * L, locate=False,
                              anti=False, stop=stop)
@@ -95,16 +95,19 @@ def primary_state(model, L: float, Delta: float, ppw: int = 36):
     return C.newton(start.g, pts[j].y[:-1], float(Delta))
 
 
+def _start_guess(model, g, D0):
+    """The start of the primary branch on grid g: the exact wrinkle for the paper's model, else the flat mode."""
+    from asymptotics.model import FLUID_HINGED
+
+    return C.periodic_guess(g, D0) if model == FLUID_HINGED else C.onset_guess(g, D0)
+
+
 def _located(model, L, Delta_max, ppw, symmetry):
     from .continuation import continue_branch
 
     g = C.grid_for(L, ppw, symmetry=symmetry, model=model)
     D0 = start_displacement(model, L)
-    if model.name == "fluid-hinged" and model == C.model_of(None):
-        x0 = C.periodic_guess(g, D0)
-    else:
-        x0 = C.onset_guess(g, D0)
-    start = C.newton(g, x0, D0, symmetry=symmetry)
+    start = C.newton(g, _start_guess(model, g, D0), D0, symmetry=symmetry)
     pts, sings = continue_branch(start, Delta_max, ds_max=0.1, locate=True, anti=True)
     return [(sp.Delta, sp.P, sp.parity, sp.kind) for sp in sings], pts.stopped, g.N + 1
 

@@ -378,29 +378,35 @@ def determinant(br, a, guess, dps):
         return (mpmath.mpf(str(D)), mpmath.mpf(str(Q0)), mpmath.mpf(str(P)), mpmath.mpf(str(Delta)), parity)
 
 
+def _flat_kernel_ratio(br, P, free, row, length, dps):
+    """-Z[row, free[0]] / Z[row, free[1]]: the ratio of the two free end values of the flat state's mode at load P.
+
+    The flat state's linearised system is shot from s = 0 with unit columns in the two ``free`` components; at the
+    load of a flat-state mode the 2 x 2 block of the end (or centre) conditions is singular, so one ``row`` of it
+    gives the mode's ratio (second free value per unit first).
+    """
+    with gmpy2.context(gmpy2.get_context(), precision=_bits(dps)):
+        z, one = gmpy2.mpfr(0), gmpy2.mpfr(1)
+        Z0 = np.array([[z, z] for _ in range(6)], dtype=object)
+        Z0[free[0], 0] = one
+        Z0[free[1], 1] = one
+        (_, Z), = _integrate(br, [z, z, z, z, z, gmpy2.mpfr(str(P))], Z0, [length], dps)
+        return -Z[row, 0] / Z[row, 1]
+
+
 def _start(br, a, dps):
-    """(Q0, P) at small end angle a from the flat state's mode: P_n = k^2 + ... found as the onset load."""
+    """(Q0, P, Delta) at small end angle a: the lowest onset load and its flat mode's Q0/phi0, then Newton.
+
+    The branch's n half-waves were counted on the lowest flat-state mode (:func:`_mode_number`), so its load is
+    the lowest onset load; a failure to converge from it is an error, not a cue to try another mode.
+    """
     from verify.references.onset import onset_loads
 
     L = float(br.L_over_lambda) * 2 * math.pi
-    loads = onset_loads(br.sheet, L=L, count=4)
-    k = math.pi * br.n / L
-    # the mode of n half-waves: the onset load whose flat mode is periodic with T = L/n; for V = h^2 c(phi)/2 + ...
-    # the linearised Q' = V_hh h gives Q = (k^2 - P) phi at the end
-    best = None
-    for o in loads:
-        P = float(o.P)
-        Q0 = (k * k - P) * a
-        try:
-            with gmpy2.context(gmpy2.get_context(), precision=_bits(dps)):
-                res = _solve_base(br, a, (Q0, P), dps)
-            best = res
-            break
-        except (RuntimeError, ZeroDivisionError):
-            continue
-    if best is None:
-        raise RuntimeError(f"model {br.sheet.name!r}: no start of the periodic branch of {br.n} half-waves")
-    return best
+    P = mpmath.mpf(onset_loads(br.sheet, L=L, count=1)[0].P)
+    with gmpy2.context(gmpy2.get_context(), precision=_bits(dps)):
+        ratio = _flat_kernel_ratio(br, P, (0, 3), 1, br.T(), dps)  # dphi0, dQ0 free; psi(T) = 0
+        return _solve_base(br, a, (mpmath.mpf(str(ratio)) * a, P), dps)
 
 
 @dataclass(frozen=True)
@@ -582,10 +588,8 @@ def _clamped_start(br, Delta, dps):
     P = mpmath.mpf(even[0].P)
     with gmpy2.context(gmpy2.get_context(), precision=_bits(dps)):
         z, one = gmpy2.mpfr(0), gmpy2.mpfr(1)
-        Z0 = np.array([[z, z], [one, z], [z, z], [z, one], [z, z], [z, z]], dtype=object)
-        (_, Z), = _integrate(br, [z, z, z, z, z, gmpy2.mpfr(str(P))], Z0, [_half(br)], dps)
         # the flat kernel (dpsi0, dQ0) with dphi = dQ = 0 at the centre: Q0 = ratio b
-        ratio = -Z[0, 0] / Z[0, 1]
+        ratio = _flat_kernel_ratio(br, P, (1, 3), 0, _half(br), dps)
         # its displacement at b = 1 (to second order): 2 int_0^(L/2) phi^2 / 2, phi from a unit-b linear shot
         Zc = np.array([[z], [one], [z], [ratio], [z], [z]], dtype=object)
         prog_b = gmpy2.mpfr("1e-8")

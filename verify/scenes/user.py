@@ -1,15 +1,7 @@
 """Users' own scenes from a small TOML or JSON file, validated, never evaluated as code.
 
-The file holds the fields of a scene at its top level (see
-:mod:`verify.scenes`), for example::
-
-    # my_scene.toml
-    figure = "fig04"
-    quantities = ["P"]
-    x_range = [0.0, 0.25]
-    L_over_lambda = 7.5
-    tolerance = 1e-3
-    numerics = false
+The file holds the fields of a scene at its top level (the format and an
+example: ``python -m verify scene --schema``, from :mod:`verify.scenes`).
 
 TOML is read with the standard library's :mod:`tomllib`, JSON with
 :mod:`json`; both only parse data.  Every field is then checked by
