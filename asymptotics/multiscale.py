@@ -1078,20 +1078,22 @@ def _linear_part(expr, f):
     return sp.expand(e.coeff(t, 1))
 
 
-def _uniform_branch(g4_u, g6_u, d_u, x):
+def _uniform_branch(g4_u, g6_u, d_u, x, H0=sp.sqrt(2), P_W=2):
     """Constant-envelope branch: H_w, Delta/L and P(Delta/L) through next order.
 
     ``g4_u, g6_u`` are the eps^4, eps^6 densities and ``d_u`` the Delta
-    density (all orders, with eps) at constant H = x.
+    density (all orders, with eps) at constant H = x; ``H0`` the leading
+    wrinkle amplitude and ``P_W`` the onset load of the model
+    (:func:`leading_order`; sqrt 2 and 2 for the paper's sheet).
     """
     h3 = sp.Symbol("h_3")
-    xw = sp.sqrt(2) + eps**2 * h3
+    xw = H0 + eps**2 * h3
     stat = sp.series(sp.diff(g4_u + eps**2 * g6_u, x).subs(x, xw), eps, 0, 3).removeO()
     lead = sp.simplify(sp.expand(stat).coeff(eps, 0))
     if lead != 0:
-        raise AssertionError("sqrt(2) is not the leading wrinkle amplitude")
+        raise AssertionError(f"{H0} is not the leading wrinkle amplitude")
     h3_val = sp.solve(sp.expand(stat).coeff(eps, 2), h3)[0]
-    Hw = sp.sqrt(2) + eps**2 * sp.nsimplify(h3_val)
+    Hw = H0 + eps**2 * sp.nsimplify(h3_val)
     dl = sp.expand(sp.series(d_u.subs(x, Hw), eps, 0, 5).removeO())
     delta = sp.Symbol("delta", positive=True)
     e2 = sp.Symbol("e2", positive=True)
@@ -1100,12 +1102,23 @@ def _uniform_branch(g4_u, g6_u, d_u, x):
     eqs = sp.expand(sp.series(dl_e2.subs(e2, c1 * delta + c2 * delta**2) - delta, delta, 0, 3).removeO())
     s1 = sp.solve(eqs.coeff(delta, 1), c1)[0]
     s2 = sp.solve(eqs.coeff(delta, 2).subs(c1, s1), c2)[0]
-    # P = 2 - eps^2 exactly, Eq. (def-eps)
-    return Hw, dl, sp.expand(2 - (s1 * delta + s2 * delta**2))
+    # P = P_W - eps^2 exactly, Eq. (def-eps)
+    return Hw, dl, sp.expand(P_W - (s1 * delta + s2 * delta**2))
+
+
+def next_order(N: int = 3, sheet: model.SheetModel | None = None) -> NextOrder:
+    """The eps^6 functional with higher harmonics and a sin component, and what it implies (cached per model).
+
+    ``sheet``: the model (default the paper's).  Its load and carrier come
+    from its neutral curve (P = P_W - eps^2 + p_4 eps^4, k_c), its leading
+    wrinkle amplitude from :func:`leading_order`; the commensurate hinged
+    sheet L = N pi with N odd needs k_c = 1 (``ValueError`` otherwise).
+    """
+    return _next_order(int(N), model.FLUID_HINGED if sheet is None else sheet)
 
 
 @cache
-def next_order(N: int = 3) -> NextOrder:
+def _next_order(N: int, sheet) -> NextOrder:
     """The eps^6 functional with higher harmonics and a sin component, and what it implies.
 
     Method: the general ansatz with one order of amplitudes,
@@ -1131,10 +1144,16 @@ def next_order(N: int = 3) -> NextOrder:
     L = N pi, N odd, need cos(k_c L/2) = 0, i.e. k_c = 1 (the next allowed
     values differ by 2/N = O(eps)).
     """
+    lo = leading_order(sheet)
+    if lo.k_c != 1:
+        raise ValueError(f"model {sheet.name!r}: its carrier k_c = {lo.k_c}, not 1; the next order is built on "
+                         "the commensurate hinged sheet L = N pi (N odd), whose carrier is cos(s)")
+    P_W, H0 = lo.P_W, lo.wrinkle_amplitude
+    density = fold_density(sheet)
     k2, p4 = sp.symbols("k_2 p_4", real=True)
     ans = Ansatz.general(1, N, sine=True)
-    load, wave = load_series(2, (p4,)), wavenumber_series(1, (k2,))
-    ex = expand(ansatz=ans, order=6, load=load, wavenumber=wave)
+    load, wave = load_series(P_W, (p4,)), wavenumber_series(1, (k2,))
+    ex = expand(density, ansatz=ans, order=6, load=load, wavenumber=wave)
     H = _amplitude(1, 1, "cos")
     others = [m.func for m in ans.modes if m.func != H]
     zero_others = {f: 0 for f in others}
@@ -1205,14 +1224,15 @@ def next_order(N: int = 3) -> NextOrder:
     exd = expand(delta_density(), ans, 6, load, wave)
     dtot = sp.expand(sum(eps**n * exd.g[n] for n in exd.g).subs(sub).doit())
     d_u = to_u(dtot.subs(alpha, alpha_sol).doit().subs({k2: 0, p4: 0}))
-    Hw, dl, load_delta = _uniform_branch(g4_u, g6_u.subs({k2: 0, p4: 0}), d_u, x)
+    Hw, dl, load_delta = _uniform_branch(g4_u, g6_u.subs({k2: 0, p4: 0}), d_u, x, H0, P_W)
 
     # the default ansatz, Eq. (multiplescale) with H_1 only, at the same order
-    exD = expand(ansatz=Ansatz.default(1), order=6)
-    exDd = expand(delta_density(), Ansatz.default(1), 6)
+    load0 = load_series(P_W)
+    exD = expand(density, ansatz=Ansatz.default(1), order=6, load=load0)
+    exDd = expand(delta_density(), Ansatz.default(1), 6, load0)
     dD_u = sp.expand(sum(eps**n * exDd.g[n] for n in exDd.g).subs(H, x).doit())
     _, _, load_delta_D = _uniform_branch(
-        sp.expand(exD.g[4].subs(H, x).doit()), sp.expand(exD.g[6].subs(H, x).doit()), dD_u, x
+        sp.expand(exD.g[4].subs(H, x).doit()), sp.expand(exD.g[6].subs(H, x).doit()), dD_u, x, H0, P_W
     )
 
     # Stability of the wrinkle to H = H_w + d cos(q S), beta = d b sin(q S): the second
@@ -1238,7 +1258,7 @@ def next_order(N: int = 3) -> NextOrder:
     Lsym = model.L
     t0, t2 = tau.coeff(eps, 0), tau.coeff(eps, 2)
     eF = t0 / Lsym + t2 * t0**2 / Lsym**3
-    P_F = sp.expand(sp.series(2 - eF**2, Lsym, sp.oo, 5).removeO())
+    P_F = sp.expand(sp.series(P_W - eF**2, Lsym, sp.oo, 5).removeO())
     Delta_F = sp.expand(sp.series(Lsym * dl.subs(eps, eF), Lsym, sp.oo, 4).removeO())
     return NextOrder(
         expansion=ex,

@@ -55,8 +55,8 @@ def thresholds(sheet: model.SheetModel | None = None, order: int = 1, n_max: int
     sheet : SheetModel, optional
         The model (default the paper's); its envelope ends must be Neumann.
     order : int
-        1 (leading order) or 2 (with the next-order corrections; derived for
-        the paper's model, whose eps^6 functional the engine expands).
+        1 (leading order) or 2 (with the next-order corrections: the eps^6
+        functional the engine expands for the model, :func:`asymptotics.multiscale.next_order`).
     n_max : int
         Highest mode number, at least 3 (the odd envelope, the symmetric fold and the next).
 
@@ -83,10 +83,7 @@ def thresholds(sheet: model.SheetModel | None = None, order: int = 1, n_max: int
     L_of_l = 2 * sp.pi / l
     PW = modes["P_W"]
     if order == 2:
-        if sheet != model.FLUID_HINGED:
-            raise ValueError(f"order 2: the next-order functional is derived for the paper's model "
-                             f"(fluid-hinged) only, not {sheet.name!r}")
-        no = multiscale.next_order()
+        no = multiscale.next_order(sheet=sheet)
         eps = multiscale.eps
         q2 = no.threshold_q2
     out = []

@@ -98,6 +98,12 @@ def test_transitions_of_another_hinged_model_are_certified():
     # the index grows by one at each branch point, from the stable flat-born branch
     assert [iv["index"] for iv in res["primary_index"]][:2] == [0, 1]
     assert "certified at two precisions" in " ".join(format_text(res).split())
+    # the scan's count against the solver's, found independently
+    assert res["count_check"]["agree"] and res["count_check"]["by_parity"]["odd"]["certified"] >= 1
+    # the envelope's thresholds at both orders; the next order is the closer to the first (odd) point
+    lop = {t["order"]: t for t in res["thresholds"] if t["parity"] == "odd" and "solver_rel_diff" in t
+           and t["name"].startswith("lopsided")}
+    assert set(lop) == {1, 2} and abs(lop[2]["solver_rel_diff"]) < abs(lop[1]["solver_rel_diff"]) / 10
 
 
 @pytest.mark.slow

@@ -56,33 +56,37 @@ def test_solver_singular_points_against_the_exact_ones():
         assert p["digits"] >= 8
 
 
-def _threshold(model, parity):
+def _threshold(model, parity, order=1):
     """(Delta/lambda, P) of the lowest threshold of that envelope parity, as functions of l = lambda/L."""
-    from asymptotics.thresholds import thresholds
+    from asymptotics.thresholds import l, thresholds
 
-    for b in thresholds(model):
+    for b in thresholds(model, order=order):
         if b["parity"] == parity:
-            l = sp.Symbol("l")
-            return sp.lambdify(l, sp.sympify(b["Delta_over_lambda"])), sp.lambdify(l, sp.sympify(b["P"]))
+            return sp.lambdify(l, b["Delta_over_lambda"]), sp.lambdify(l, b["P"])
     raise AssertionError(f"no {parity} threshold for {model.name}")
 
 
 @pytest.mark.slow
 def test_winkler_thresholds_against_the_solver_with_their_rate():
-    """The Winkler sheet's envelope thresholds (leading order) against its solver-located singular points.
+    """The Winkler sheet's envelope thresholds, leading and next order, against its solver-located singular points.
 
-    The thresholds are series in l = lambda/L whose next term is l^2 smaller (eps^2 ~ l^2), so the relative error
-    of the leading order must fall like l^2: the exponent measured between L/lambda = 5.5 and 10.5.
+    The thresholds are series in l = lambda/L whose terms fall by l^2 (eps^2 ~ l^2), so the relative error of the
+    leading order must fall like l^2 and that of the next order (the engine's eps^6 functional for this model,
+    asymptotics.multiscale.next_order) like l^4: the exponents measured between L/lambda = 5.5 and 10.5.
     """
     model = M.BUILTIN["winkler-hinged"]
     errors = {}
     for r in (5.5, 10.5):
         pts = singular_points(model, LAMBDA * r, 0.1 * LAMBDA * r)["points"]
-        for parity, envelope in (("odd", "odd"), ("even", "even")):
+        for parity in ("odd", "even"):
             first = next(p for p in pts if p["parity"] == parity)
-            D_th, _ = _threshold(model, envelope)
-            errors[(parity, r)] = abs(first["Delta"] / LAMBDA / D_th(1 / r) - 1)
-    lo, hi = tol("threshold rate", "solver", "float64")
-    for parity in ("odd", "even"):
-        rate = math.log(errors[(parity, 5.5)] / errors[(parity, 10.5)]) / math.log(10.5 / 5.5)
-        assert lo <= rate <= hi, (parity, rate, errors)
+            for order in (1, 2):
+                D_th, _ = _threshold(model, parity, order)
+                errors[(parity, order, r)] = abs(first["Delta"] / LAMBDA / D_th(1 / r) - 1)
+    for order, row in ((1, "float64"), (2, "next order")):
+        lo, hi = tol("threshold rate", "solver", row)
+        for parity in ("odd", "even"):
+            rate = math.log(errors[(parity, order, 5.5)] / errors[(parity, order, 10.5)]) / math.log(10.5 / 5.5)
+            assert lo <= rate <= hi, (parity, order, rate, errors)
+    for parity in ("odd", "even"):  # and the next order is the better one at both lengths
+        assert all(errors[(parity, 2, r)] < errors[(parity, 1, r)] / 10 for r in (5.5, 10.5)), errors

@@ -11,6 +11,7 @@ from the schema; the registry is filled on a fresh import; progress bars close a
 
 from __future__ import annotations
 
+import json
 import math
 import subprocess
 import sys
@@ -244,13 +245,13 @@ def test_readme_section_is_generated(tmp_path):
 
 
 def test_registry_on_a_fresh_import():
-    code = ("import sys, verify.scenes as s; figs = sorted(s.FIGURES); "
-            "print(figs, 'sympy' in sys.modules, 'scipy' in sys.modules)")
+    code = ("import json, sys, verify.scenes as s; figs = sorted(s.FIGURES); "
+            "print(json.dumps([figs, 'sympy' in sys.modules, 'scipy' in sys.modules]))")
     r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=ROOT, check=True)
-    figs, sympy_loaded, scipy_loaded = r.stdout.rsplit(" ", 2)
-    assert eval(figs, {}) == [f"fig{j:02d}" for j in range(2, 11)], r.stdout  # our own print of a list of str
+    figs, sympy_loaded, scipy_loaded = json.loads(r.stdout)
+    assert figs == [f"fig{j:02d}" for j in range(2, 11)] + ["primary"], r.stdout
     # cheap: the registry needs neither SymPy nor SciPy (the numerics import them when they run)
-    assert sympy_loaded == "False" and scipy_loaded.strip() == "False", r.stdout
+    assert not sympy_loaded and not scipy_loaded, r.stdout
 
 
 # --------------------------------------------------------------------------- progress bars

@@ -101,11 +101,12 @@ def test_list(capsys):
     out = capsys.readouterr().out
     for n in names():
         assert n in out
-    # the paper's Figs. 2-10 are the built-in scenes
-    assert sorted(get(n).figure for n in names()) == [f"fig{j:02d}" for j in range(2, 11)]
+    # the paper's Figs. 2-10 are built-in scenes, and the primary branch of any model
+    assert sorted(get(n).figure for n in names()) == [f"fig{j:02d}" for j in range(2, 11)] + ["primary"]
 
 
-@pytest.mark.parametrize("name", ["fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10"])
+@pytest.mark.parametrize("name", ["fig02", "fig03", "fig04", "fig05", "fig06", "fig07", "fig08", "fig09", "fig10",
+                                  "primary"])
 def test_builtin_renders(name, tmp_path_factory):
     res, png, csv, parsed = _quick(name, tmp_path_factory)
     with open(png, "rb") as fh:
@@ -474,3 +475,66 @@ def test_fig06_one_legend_scheme_and_the_coinciding_wrinkles(tmp_path_factory):
     rt, at = tol("default", "default", "float64")
     for c in per[1:]:
         assert np.allclose(c.y, per[0].y, rtol=4 * rt, atol=at), c.id
+
+
+# --------------------------------------------------------------------------- scenes on another sheet model
+def test_primary_scene_on_the_winkler_sheet(tmp_path_factory):
+    """The built-in scene ``primary`` (winkler-hinged, L/lambda = 5.5), quick mode.
+
+    Expected values from independent routes: the odd singular point from the mpmath Taylor route about the
+    base state integrated at 20 and 25 digits (verify.references.singular_model), against the solver's mark
+    within the grid digits the scene reports; the onset load from the flat state's characteristic determinant
+    (verify.references.onset); the stability index along the branch from the second variation at states the
+    test solves itself at fixed Delta on either side of the point.
+    """
+    from asymptotics.model import builtin
+    from verify.bvp.primary import primary_state
+    from verify.bvp.stability import index
+    from verify.references import singular_model as SM
+    from verify.references.onset import onset_loads
+
+    res, png, csv, parsed = _quick("primary", tmp_path_factory)
+    sheet = builtin("winkler-hinged")
+    assert res.scene.model == sheet
+    assert "winkler-hinged" in res.panels[0].title
+    odd = [c for c in res.curves if c.id.startswith("P_singular_") and "odd" in c.label]
+    assert len(odd) == 1
+    exact = SM.singular_points(sheet, "5.5", 0.02, dps=20, extra=5, dps_scan=16, scan=8)
+    assert len(exact) == 1 and exact[0].parity == "odd"
+    D_ex = float(exact[0].Delta_over_lambda)
+    assert abs(odd[0].x[0] / D_ex - 1) <= 10 * odd[0].error  # the grid digits the scene claims, with margin 10
+    on = [c for c in res.curves if c.id.startswith("P_onset_")]
+    assert on[0].y[0] == pytest.approx(float(onset_loads(sheet, L_over_lambda="5.5", count=1)[0].P), rel=1e-15)
+    L = 5.5 * LAMBDA
+    below, above = (int(index(primary_state(sheet, L, f * D_ex * LAMBDA, ppw=32))) for f in (0.8, 1.2))
+    assert (below, above) == (0, 1)
+    solid = [c for c in res.curves if c.id.startswith("P_primary_") and c.style["ls"] == "-"]
+    assert solid and max(c.x.max() for c in solid) < 1.2 * D_ex  # stable (solid) up to the point only
+    assert any(c.id.startswith("P_threshold_") for c in res.curves)  # hinged, L = 11 pi: the envelope's marks
+    assert any("winkler-hinged" in c["meta"]["model"] for c in parsed["curves"].values())
+
+
+def test_model_field_and_option(tmp_path, capsys):
+    from asymptotics.model import builtin
+    from verify.scenes import with_model
+
+    base = {"figure": "fig04", "quantities": ["P"], "x_range": [0, 0.3], "L_over_lambda": 7.5, "tolerance": 1e-3}
+    with pytest.raises(ValueError, match=r"field 'model' for fig04 must be fluid-hinged .* \['primary'\]"):
+        validate(dict(base, model="winkler-hinged"))
+    assert validate(dict(base, model="fluid-hinged")).model is None  # the paper's model by name
+    with pytest.raises(ValueError, match=r"^scene: field 'model': model must be one of"):
+        validate(dict(base, model="no-such-model"))
+    with pytest.raises(ValueError, match=r"field 'model' must be a built-in model name or a \.toml file, got 3"):
+        validate(dict(base, model=3))
+    # a model file beside the scene file, named relative to it
+    (tmp_path / "w.toml").write_text(builtin("winkler-clamped").text())
+    (tmp_path / "s.toml").write_text('figure = "primary"\nquantities = ["P"]\nx_range = [0.0, 0.3]\n'
+                                     'L_over_lambda = 3.5\ntolerance = 1e-4\nmodel = "w.toml"\n')
+    assert load(tmp_path / "s.toml").model == builtin("winkler-clamped")
+    sc = with_model(get("primary"), builtin("fluid-clamped"))
+    assert sc.name == "primary-fluid-clamped" and sc.model == builtin("fluid-clamped")
+    assert with_model(get("primary"), builtin("winkler-hinged")).name == "primary"
+    assert verify_main(["scene", "fig04", "--model", "winkler-hinged", "--out", str(tmp_path)]) == 2
+    assert "must be fluid-hinged" in capsys.readouterr().err
+    assert verify_main(["scene", "primary", "--param", "a=1", "--out", str(tmp_path)]) == 2
+    assert "give --model too" in capsys.readouterr().err

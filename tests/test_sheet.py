@@ -271,7 +271,12 @@ def test_fold_envelope_against_the_mpmath_inversion():
     (lambda: Sheet("3.5"), r"^L_over_lambda must be a real number in \(0.0, inf\), got '3.5'$"),
     (lambda: Sheet(False), r"^L_over_lambda must be a real number in \(0.0, inf\), got False$"),
     (lambda: Sheet(float("inf")), r"^L_over_lambda must be finite"),
-    (lambda: Sheet(3.5, model="fluid-clamped"), r"^model 'fluid-clamped': Sheet computes the paper's sheet"),
+    (lambda: Sheet(3.5, model="fluid-clamped").wrinkle(0.1),
+     r"^model 'fluid-clamped': Sheet.wrinkle is the exact wrinkle of the paper's sheet .* no exact family"),
+    (lambda: Sheet(3.5, model="winkler-hinged").fold(0.5), r"^model 'winkler-hinged': Sheet.fold is the paper's sheet's"),
+    (lambda: Sheet(3.5, model="elastica"), r"^model 'elastica' has no foundation, hence no lambda for L_over_lambda"),
+    (lambda: Sheet(3.5, model="fluid-clamped").Delta_F_over_lambda,
+     r"^model 'fluid-clamped': no envelope threshold of the symmetric fold: .* dirichlet"),
     (lambda: Sheet(3.5, model="nonsense"), r"^model must be one of fluid-hinged, .*got 'nonsense'$"),
     (lambda: Sheet(3.5, model=None), r"^model must be a model name, a \.toml file or a SheetModel, got None$"),
     (lambda: Sheet(3.5).wrinkle(0.2).profile(1.8), r"^s_over_lambda must lie in \[-L_over_lambda/2, L_over_lambda/2\] = \[-1.75, 1.75\] .* got 1.8$"),
@@ -311,6 +316,31 @@ def test_the_models_come_from_the_registry(tmp_path):
     f = tmp_path / "copy.toml"
     f.write_text(FLUID_HINGED.text())
     assert Sheet(3.5, model=str(f)).sheet == FLUID_HINGED  # a TOML copy of the paper's model is the same model
+
+
+def test_another_model_through_the_sheet():
+    """A Winkler sheet (foundation h^2/2) through Sheet.solve: the engine's law and P = dE/dDelta, in lambda units.
+
+    Expected values: the flat state's onset load from the characteristic determinant at mpmath precision
+    (verify.references.onset, P = 2 for L = 3 pi, the mode q = 1 fitting exactly) and the engine's uniform
+    wrinkle slope dP/d(Delta/L) = -4/(A^2 k_c^2) = -1 (A = 2: asymptotics.multiscale); the energy's
+    derivative by central differences of the solver's own energies.
+    """
+    from asymptotics.model import builtin
+    from verify.references.onset import onset_loads
+
+    s = Sheet(1.5, model="winkler-hinged")
+    assert s.model == "winkler-hinged" and s.n is None
+    P_on = float(onset_loads(builtin("winkler-hinged"), L=3 * math.pi, count=1)[0].P)
+    D = 1.5e-3  # Delta/L = 1e-3: the law's next term is O((Delta/L)^2)
+    st = s.solve([D - 1e-4, D, D + 1e-4])
+    assert st.branch == "primary" and st.n is None and np.all(st.index == 0)
+    assert abs(st.P[1] - (P_on - D / 1.5)) < 1e-5
+    dE = (st.energy[2] - st.energy[0]) / 2e-4
+    assert abs(dE - st.P[1]) < 1e-6 * abs(st.P[1])
+    # the engine's threshold for this model (python -m asymptotics thresholds --model winkler-hinged: 2 l), read
+    # through the property; its error against the certified points is tests/test_primary_singular.py's
+    assert s.Delta_F_over_lambda == pytest.approx(2 / 1.5, rel=1e-15)
 
 
 # --------------------------------------------------------------------------- self-contact

@@ -37,8 +37,19 @@ def test_winkler_thresholds_and_the_lopsided_ratio():
 def test_clamped_ends_are_refused_with_a_reason():
     with pytest.raises(ValueError, match="dirichlet"):
         thresholds(M.BUILTIN["fluid-clamped"])
-    with pytest.raises(ValueError, match="order 2"):
-        thresholds(M.BUILTIN["winkler-hinged"], order=2)
+    with pytest.raises(ValueError, match="dirichlet"):
+        thresholds(M.BUILTIN["winkler-clamped"], order=2)
+
+
+def test_winkler_next_order_extends_the_leading_order():
+    """The Winkler sheet's order-2 series (its own eps^6 functional) start with its order-1 series; their
+    values against the certified singular points are tests/test_primary_singular.py's (error rate l^4)."""
+    one, two = thresholds(M.BUILTIN["winkler-hinged"]), thresholds(M.BUILTIN["winkler-hinged"], order=2)
+    assert [b["name"] for b in one] == [b["name"] for b in two]
+    for a, b in zip(one, two):
+        assert b["order"] == 2
+        assert sp.expand(b["Delta_over_lambda"] - a["Delta_over_lambda"]).as_poly(l).monoms() == [(3,)]
+        assert sp.expand(b["P"] - a["P"]).as_poly(l).monoms() == [(4,)]
 
 
 @pytest.mark.slow

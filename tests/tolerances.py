@@ -135,6 +135,11 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     # term is eps^2 ~ l^2 smaller); the band allows the O(l^2) change of the prefactor between L/lambda = 5.5
     # and 10.5 (measured 1.99 odd, 1.93 even for the Winkler sheet).  (low, high), not (rtol, atol).
     ("threshold rate", "solver", "float64"): (1.75, 2.25, "exponent 2 expected; measured 1.93-1.99"),
+    # The same for the next-order thresholds (asymptotics.multiscale.next_order on the Winkler sheet): exponent 4
+    # (the omitted term is l^4 relative), up to the O(l^2) drift of its prefactor between the two lengths; the
+    # band is the leading order's, doubled as the exponent is; measured 3.99 odd, 3.95 even against the certified
+    # points (verify.references.singular_model).
+    ("threshold rate", "solver", "next order"): (3.5, 4.5, "exponent 4 expected; measured 3.95-3.99"),
     # Singular points of a hinged model's periodic branch (verify.references.singular_model) at 20 digits,
     # certified against 30, against the exact Jacobi route at 30 and 45: measured 7.9e-30 in Delta, 2.2e-30 in P
     # (the values returned are the 30-digit ones); 1e-18 is the 20-digit run's own certification, 18 digits.

@@ -1,8 +1,10 @@
 """One public entry point in the paper's units: :class:`Sheet`.
 
-A :class:`Sheet` is a sheet of length ``L_over_lambda`` (L/lambda) on a
-model (for now the paper's, ``"fluid-hinged"``: an elastic sheet on a
-liquid, hinged ends).  Its methods take the confinement as
+A :class:`Sheet` is a sheet of length ``L_over_lambda`` (L/lambda) of a
+sheet model on a foundation (the paper's, ``"fluid-hinged"``: an elastic
+sheet on a liquid, hinged ends, by default; any other built-in or file model
+with a foundation for the full problem: :meth:`Sheet.solve`,
+:meth:`Sheet.transitions`).  Its methods take the confinement as
 ``Delta_over_lambda`` (Delta/lambda) and give every length over lambda and P
 in units of (B K)^(1/2), so that P = 2 at the onset of wrinkling; the energy
 is in units of (B K)^(1/2) lambda, so that P = dE/dDelta in the same units.
@@ -21,6 +23,12 @@ The toolkit's functions underneath keep their own units, lambda/(2 pi)
   the periodic branch, :func:`verify.transitions.transitions`;
 * :meth:`Sheet.solve` -- the state of the full problem on the primary
   branch, followed by continuation from small Delta.
+
+The exact wrinkle and the envelope fold are the paper's model's (its Jacobi
+family, its generated code); another model gets :meth:`Sheet.solve` and
+:meth:`Sheet.transitions`, generated from the model
+(:mod:`verify.bvp.kernels`), and those two are refused for it with the
+reason.
 
 The mode (number of half-waves) is :func:`asymptotics.wrinkle.primary_mode`:
 the branch born first from the flat state (n = N for L = N pi), the rule
@@ -210,7 +218,7 @@ class EnvelopeFold:
 
 @dataclass(frozen=True)
 class SolverState:
-    """A state of the full hinged problem (boundary-value solver) at ``Delta_over_lambda``.
+    """A state of the full problem (boundary-value solver) at ``Delta_over_lambda``.
 
     ``P``; ``energy`` (units (B K)^(1/2) lambda); ``index`` (the number of
     negative eigenvalues of the second variation at fixed Delta: 0 = stable);
@@ -219,7 +227,7 @@ class SolverState:
     ``branch`` (which branch), ``grid_error`` (relative change of P and h when
     the branch's last point is re-solved on 5/4 the nodes, for the fold;
     NaN when not measured), ``n`` (mode of the periodic branch it was
-    followed from); ``ends``: {"left": {"phi", "h_over_lambda"}, "right": {...}}, the
+    followed from; None for a model other than the paper's); ``ends``: {"left": {"phi", "h_over_lambda"}, "right": {...}}, the
     tangent angle and the height at s = -L/2 and s = +L/2.  Arrays of the shape of
     ``Delta_over_lambda``.
     """
@@ -254,18 +262,15 @@ def _solver_state(L_over_lambda, D_over_lambda, sols, branch, n, grid_error=floa
                    "h_over_lambda": _out(np.array([_to_lambda(s.h[j]) for s in flat]).reshape(shape))}
             for side, j in (("left", -1), ("right", 0))}
     return SolverState(L_over_lambda, _out(np.asarray(D_over_lambda)), _out(P), _out(E), _out(idx), _out(hm),
-                       _out(sm), branch, int(n), int(flat[0].g.N + 1), grid_error, ends)
+                       _out(sm), branch, None if n is None else int(n), int(flat[0].g.N + 1), grid_error, ends)
 
 
 # the primary branch of the full problem, followed once per (length, reach) and shared by calls
 @lru_cache(maxsize=8)
-def _primary_branch(L_over_lambda: float, Delta_max_over_lambda: float, ppw: int = 36):
-    from asymptotics.model import FLUID_HINGED
+def _primary_branch(sheet, L_over_lambda: float, Delta_max_over_lambda: float, ppw: int = 36):
     from verify.bvp.primary import primary_branch
 
-    L = _to_L(L_over_lambda)
-    start, pts = primary_branch(FLUID_HINGED, L, _to_L(Delta_max_over_lambda), ppw)
-    return start, pts, W.primary_mode(L)
+    return primary_branch(sheet, _to_L(L_over_lambda), _to_L(Delta_max_over_lambda), ppw)
 
 
 def _newton_from(g, pts, D):
@@ -287,33 +292,41 @@ class Sheet:
         the solver routes take one length in :data:`SOLVER_RANGE`.
     model : str or SheetModel
         A built-in model's name (:data:`asymptotics.model.BUILTIN`, ``python -m verify models``),
-        a model file (.toml) or a :class:`asymptotics.model.SheetModel`.  Its
-        exact wrinkle, envelope fold and solver are those of the paper's sheet
-        (``"fluid-hinged"``, the default, or any model equal to it): another
-        model is refused with the reason.
+        a model file (.toml) or a :class:`asymptotics.model.SheetModel`, on a
+        foundation (lengths over lambda need one).  The exact wrinkle and the
+        envelope fold are the paper's sheet's (``"fluid-hinged"``, the
+        default, or any model equal to it); any model gets :meth:`solve` and
+        :meth:`transitions`.
 
     Attributes
     ----------
-    n : int or ndarray of int
-        The mode of the primary branch, :func:`asymptotics.wrinkle.primary_mode`.
+    model : str
+        The model's name.
+    n : int or ndarray of int, or None
+        The mode of the periodic branch, :func:`asymptotics.wrinkle.primary_mode`
+        (the paper's model; None for another, whose primary branch need not be periodic).
     Delta_F_over_lambda : float or ndarray
-        lambda/L, the leading-order fold threshold Delta_F = 4 pi^2/L (Eq. Deltacc).
+        The leading-order threshold of the symmetric fold: lambda/L (Delta_F = 4 pi^2/L, Eq. Deltacc) for the
+        paper's model; for another, its envelope's threshold from the multiple-scale engine
+        (:func:`asymptotics.thresholds.thresholds`, leading order), where its envelope ends are H' = 0.
 
     Examples
     --------
     >>> Sheet(10.5).n
     21
-    >>> Sheet(10.5, model="fluid-clamped")
+    >>> Sheet(10.5, model="fluid-clamped").wrinkle(0.1)
     Traceback (most recent call last):
     ...
-    ValueError: model 'fluid-clamped': Sheet computes the paper's sheet (fluid-hinged) only: its exact wrinkle (the Jacobi family), envelope fold and solver are built for it
+    ValueError: model 'fluid-clamped': Sheet.wrinkle is the exact wrinkle of the paper's sheet (fluid-hinged, its Jacobi family); this model has no exact family in the toolkit: use Sheet.solve or Sheet.transitions (the full problem, generated from the model)
     """
 
     def __init__(self, L_over_lambda, model="fluid-hinged"):
+        self._paper = True
         if isinstance(model, str) and model == "fluid-hinged":
             # the paper's model by name: the model object (SymPy) is built only when asked for
             # (:attr:`sheet`), so that the exact wrinkle's numeric path imports no SymPy
             self._sheet = None
+            self.model = "fluid-hinged"
         else:
             from asymptotics.model import FLUID_HINGED, SheetModel
             from asymptotics.model_text import resolve
@@ -321,28 +334,57 @@ class Sheet:
             if not isinstance(model, (str, SheetModel)):
                 raise ValueError(f"model must be a model name, a .toml file or a SheetModel, got {fmt(model)}")
             self._sheet = resolve(model)
-            if self._sheet != FLUID_HINGED:
-                raise ValueError(f"model {self._sheet.name!r}: Sheet computes the paper's sheet (fluid-hinged) only: "
-                                 "its exact wrinkle (the Jacobi family), envelope fold and solver are built for it")
+            self.model = self._sheet.name
+            if not self._sheet.has_foundation:
+                raise ValueError(f"model {self.model!r} has no foundation, hence no lambda for L_over_lambda: "
+                                 "solve it in its own length unit (python -m verify solve --model M --L X --Delta D, "
+                                 "or verify.bvp.primary.primary_state)")
+            self._paper = self._sheet == FLUID_HINGED
         r = _real("L_over_lambda", L_over_lambda, 0.0, None, lo_open=True)
-        self.model = "fluid-hinged"
         self._r = r
         self.L_over_lambda = _out(r)
         self._L = _to_L(r)
-        self.n = W.primary_mode(self._L)
-        self.Delta_F_over_lambda = _out(1.0 / r)
+        self.n = W.primary_mode(self._L) if self._paper else None
+        self._Delta_F = _out(1.0 / r) if self._paper else None
 
     def __repr__(self):
         return f"Sheet(L_over_lambda={self.L_over_lambda!r}, model={self.model!r})"
 
     @property
     def sheet(self):
-        """The :class:`asymptotics.model.SheetModel` (the paper's)."""
+        """The :class:`asymptotics.model.SheetModel`."""
         if self._sheet is None:
             from asymptotics.model import FLUID_HINGED
 
             self._sheet = FLUID_HINGED
         return self._sheet
+
+    @property
+    def Delta_F_over_lambda(self):
+        """The leading-order threshold of the symmetric fold over lambda (see the class's attributes)."""
+        if self._Delta_F is None:
+            import sympy as sp
+
+            from asymptotics.thresholds import l, thresholds
+
+            try:
+                rows = thresholds(self.sheet, order=1)
+            except ValueError as exc:
+                raise ValueError(f"model {self.model!r}: no envelope threshold of the symmetric fold: {exc}") from exc
+            even = next(b for b in rows if b["parity"] == "even")  # the lowest even mode, n = 2
+            f = sp.lambdify(l, even["Delta_over_lambda"], "numpy")
+            self._Delta_F = _out(f(1.0 / self._r) * np.ones_like(self._r))
+        return self._Delta_F
+
+    def _paper_only(self, what):
+        if not self._paper:
+            raise ValueError(f"model {self.model!r}: Sheet.{what} is the exact wrinkle of the paper's sheet "
+                             "(fluid-hinged, its Jacobi family); this model has no exact family in the toolkit: use "
+                             "Sheet.solve or Sheet.transitions (the full problem, generated from the model)"
+                             if what == "wrinkle" else
+                             f"model {self.model!r}: Sheet.{what} is the paper's sheet's (fluid-hinged: its envelope "
+                             "fold's generated code, its fold branch of the full problem); use Sheet.solve or "
+                             "Sheet.transitions (the full problem, generated from the model)")
 
     # ------------------------------------------------------------------ validation helpers
     def _scalar_length(self, what):
@@ -404,6 +446,7 @@ class Sheet:
         -------
         Wrinkle
         """
+        self._paper_only("wrinkle")
         D, r = self._wrinkle_delta(Delta_over_lambda)
         L = _to_L(r)
         Delta = _to_L(D)
@@ -447,6 +490,7 @@ class Sheet:
         """
         if not isinstance(method, str) or method not in FOLD_METHODS:
             raise ValueError(f"method must be one of {FOLD_METHODS}, got {fmt(method)}")
+        self._paper_only("fold")
         self._odd_length(f"fold(method={method!r})")
         if method == "envelope":
             return self._fold_envelope(Delta_over_lambda)
@@ -508,8 +552,11 @@ class Sheet:
     def solve(self, Delta_over_lambda) -> SolverState:
         """The state of the full problem on the primary branch at ``Delta_over_lambda``.
 
-        The primary branch is the periodic branch born first from the flat
-        state (mode :func:`asymptotics.wrinkle.primary_mode`), followed by
+        The primary branch is the branch born first from the flat state (for
+        the paper's model the periodic branch of mode
+        :func:`asymptotics.wrinkle.primary_mode`, from its exact wrinkle; for
+        another model from its lowest flat-state mode,
+        :func:`verify.bvp.primary.primary_branch`), followed by
         pseudo-arclength continuation in Delta from Delta = 0.02 pi^2/L
         (:func:`verify.bvp.continuation.continue_branch`, in the full space,
         on the scenes' grid: 36 Chebyshev nodes per wavelength); each state
@@ -530,7 +577,7 @@ class Sheet:
         r = self._scalar_length("solve")
         D = _real("Delta_over_lambda", Delta_over_lambda, 0.0, r, lo_open=True, hi_open=True)
         Dmax = math.ceil(float(np.max(D)) * 20 + 1e-9) / 20
-        start, pts, n = _primary_branch(r, Dmax)
+        start, pts = _primary_branch(self.sheet, r, Dmax)
         reach = _to_lambda(max(p.Delta for p in pts))
         bad = D > reach * (1 + 1e-12)
         if np.any(bad):
@@ -538,16 +585,19 @@ class Sheet:
             raise ValueError(f"Delta_over_lambda must lie in (0, {_g(reach)}] on the primary branch at L_over_lambda = "
                              f"{fmt(r)} (the continuation stops there: {pts.stopped}), got {fmt(D.ravel()[j])}")
         sols = [_newton_from(start.g, pts, _to_L(float(d))) for d in D.ravel()]
-        return _solver_state(r, D, sols, "primary (periodic)", n)
+        branch = "primary (periodic)" if self._paper else "primary"
+        return _solver_state(r, D, sols, branch, W.primary_mode(_to_L(r)) if self._paper else None)
 
     # ------------------------------------------------------------------ transitions
     def transitions(self, Delta_over_L_max=None, **kwargs) -> dict:
-        """The singular points, index intervals and crossing branches of the periodic branch.
+        """The singular points, index intervals and crossing branches of the primary branch.
 
-        :func:`verify.transitions.transitions` at this sheet's length (its
-        output is already in the paper's units: lengths over lambda).
+        :func:`verify.transitions.transitions` at this sheet's length and on
+        its model (its output is already in the paper's units: lengths over
+        lambda): for the paper's model the exact route about its Jacobi
+        family; for another, :func:`verify.transitions.solver_route`.
         """
         from verify.transitions import transitions
 
         r = self._scalar_length("transitions")
-        return transitions(r, Delta_over_L_max, **kwargs)
+        return transitions(r, Delta_over_L_max, sheet=None if self._paper else self.sheet, **kwargs)

@@ -1,8 +1,8 @@
 """``python -m verify solve``: the state on the primary branch of a sheet at one displacement.
 
 The primary branch is the branch born first from the flat state, followed by
-continuation in Delta (:mod:`verify.bvp.primary`; for the paper's sheet
-through :meth:`verify.sheet.Sheet.solve`).  Any model the solver takes
+continuation in Delta (:mod:`verify.bvp.primary`; on a foundation through
+:meth:`verify.sheet.Sheet.solve`, in the paper's units).  Any model the solver takes
 (energy phi'^2/2 + V(phi, h); hinged, clamped or free ends, the left end not
 free): its equations are generated from the model (:mod:`verify.bvp.kernels`).
 Lengths are given over lambda (``--L-over-lambda``, ``--Delta-over-lambda``)
@@ -36,16 +36,15 @@ L_ON_FOUNDATION = Option("--L", "L", float, 2 * math.pi, 50 * math.pi)
 
 
 def solve(sheet, L_over_lambda: float, Delta_over_lambda: float) -> dict:
-    """The command's result for one state of a sheet on a foundation (keys of the JSON output)."""
-    from asymptotics.model import FLUID_HINGED
+    """The command's result for one state of a sheet on a foundation (keys of the JSON output).
 
+    Through :meth:`verify.sheet.Sheet.solve`, for every model on a foundation.
+    """
     from .models_cmd import describe
     from .sheet import Sheet
 
-    if sheet != FLUID_HINGED:
-        return solve_in_units(sheet, L_over_lambda * 2 * math.pi, Delta_over_lambda * 2 * math.pi)
     st = Sheet(L_over_lambda, model=sheet).solve(Delta_over_lambda)
-    return {
+    out = {
         "model": describe(sheet),
         "L_over_lambda": L_over_lambda,
         "Delta_over_lambda": Delta_over_lambda,
@@ -55,45 +54,42 @@ def solve(sheet, L_over_lambda: float, Delta_over_lambda: float) -> dict:
         "max_abs_h": float(st.max_deflection_over_lambda),
         "s_of_max_deflection": float(st.s_of_max_deflection_over_lambda),
         "ends": {side: {"phi": float(v["phi"]), "h": float(v["h_over_lambda"])} for side, v in st.ends.items()},
-        "mode_n": st.n,
+        "branch": st.branch,
+        **({"mode_n": st.n} if st.n is not None else {}),
         "nodes": st.nodes,
         "units": {"lengths": "over lambda (max_abs_h, s_of_max_deflection from the centre, ends.h)",
                   "P": "(B rho g)^(1/2)", "energy": "(B rho g)^(1/2) lambda (so that P = dE/dDelta)",
                   "index": "negative eigenvalues of the second variation at fixed Delta (0: stable)"},
     }
+    return out
 
 
 def solve_in_units(sheet, L: float, Delta: float) -> dict:
-    """The command's result for any model the solver takes, L and Delta in the model's unit.
-
-    On a foundation the output's lengths are over lambda = 2 pi (as for the
-    paper's sheet); without one they are in the unit of L and Delta.
-    """
+    """The command's result for a model without a foundation (the elastica): L and Delta in one unit of length."""
     from verify.bvp.primary import primary_state
     from verify.bvp.stability import index
 
     from .models_cmd import describe
 
+    if sheet.has_foundation:
+        raise ValueError(f"model {sheet.name!r} has a foundation: give its lengths over lambda (solve)")
     sol = primary_state(sheet, L, Delta)
-    per = 2 * math.pi if sheet.has_foundation else 1.0
     hmax, s_at = sol.max_deflection
-    unit = "lambda" if sheet.has_foundation else "the unit of --L"
     return {
         "model": describe(sheet),
-        **({"L_over_lambda": L / per, "Delta_over_lambda": Delta / per} if sheet.has_foundation
-           else {"L": L, "Delta": Delta}),
+        "L": L,
+        "Delta": Delta,
         "P": float(sol.P),
-        "energy": float(sol.energy / per),
+        "energy": float(sol.energy),
         "index": int(index(sol)),
-        "max_abs_h": float(hmax / per),
-        "s_of_max_deflection": float(s_at / per),
+        "max_abs_h": float(hmax),
+        "s_of_max_deflection": float(s_at),
         # the grid runs from s = +L/2 (first node) down to s = -L/2 (last node)
-        "ends": {side: {"phi": float(sol.phi[j]), "h": float(sol.h[j] / per)} for side, j in (("left", -1), ("right", 0))},
+        "ends": {side: {"phi": float(sol.phi[j]), "h": float(sol.h[j])} for side, j in (("left", -1), ("right", 0))},
+        "branch": "primary",
         "nodes": int(sol.g.N + 1),
-        "residual": float(sol.residual_norm),
-        "units": {"lengths": f"over {unit} (max_abs_h, s_of_max_deflection from the centre, ends.h)",
-                  "P": "(B rho g)^(1/2)" if sheet.has_foundation else "B / unit^2",
-                  "energy": ("(B rho g)^(1/2) lambda" if sheet.has_foundation else "B / unit") + " (so that P = dE/dDelta)",
+        "units": {"lengths": "the unit of --L (max_abs_h, s_of_max_deflection from the centre, ends.h)",
+                  "P": "B / unit^2", "energy": "B / unit (so that P = dE/dDelta)",
                   "index": "negative eigenvalues of the second variation at fixed Delta (0: stable)"},
     }
 

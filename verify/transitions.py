@@ -356,6 +356,13 @@ def solver_route(sheet, L_over_lambda: float, Delta_over_L_max: float | None = N
                 row["bvp_Delta_over_lambda"] = best["Delta_over_lambda"]
                 row["bvp_rel_diff"] = abs(best["Delta_over_lambda"] / row["Delta_over_lambda"] - 1)
             points.append(row)
+        # the certified scan takes equal steps, so two zeros of one determinant within a step would be missed:
+        # the solver's points, found independently, are the check of the count, parity by parity
+        count = {par: {"certified": sum(p["parity"] == par for p in points),
+                       "solver": sum(q["parity"] == par for q in solver_pts
+                                     if q["Delta_over_lambda"] <= Delta_over_L_max * L_over_lambda)}
+                 for par in ("odd", "even")}
+        count_check = {"by_parity": count, "agree": all(c["certified"] == c["solver"] for c in count.values())}
     else:
         route = "solver"
         points = solver_pts
@@ -379,21 +386,22 @@ def solver_route(sheet, L_over_lambda: float, Delta_over_L_max: float | None = N
             e = sp.sympify(expr)
             return float(e.subs({x: l_value for x in e.free_symbols if x.name == "l"}))
 
-        unmatched = list(points)  # each threshold takes the first solver point of its parity not yet taken
-        for b in thresholds(sheet):
-            D_th, P_th = at(b["Delta_over_lambda"]), at(b["P"])
-            first = next((p for p in unmatched if p["parity"] == b["parity"]), None)
-            row = {"name": b["name"], "parity": b["parity"], "Delta_over_lambda": D_th, "P": P_th,
-                   "order": b["order"]}
-            if first is not None:
-                row["solver_rel_diff"] = first["Delta_over_lambda"] / D_th - 1
-            envelope.append(row)
-            unmatched = [p for p in unmatched if p is not first]
+        for order in (1, 2):  # the leading order, and the next (the engine's eps^6 functional for the model)
+            unmatched = list(points)  # each threshold takes the first point of its parity not yet taken
+            for b in thresholds(sheet, order=order):
+                D_th, P_th = at(b["Delta_over_lambda"]), at(b["P"])
+                first = next((p for p in unmatched if p["parity"] == b["parity"]), None)
+                row = {"name": b["name"], "parity": b["parity"], "Delta_over_lambda": D_th, "P": P_th,
+                       "order": b["order"]}
+                if first is not None:
+                    row["solver_rel_diff"] = first["Delta_over_lambda"] / D_th - 1
+                envelope.append(row)
+                unmatched = [p for p in unmatched if p is not first]
     return {
         "model": describe(sheet),
         "L_over_lambda": L_over_lambda,
         "route": route,
-        **({} if periodic else {"why_not_certified": "; ".join(why)}),
+        **({"count_check": count_check} if periodic else {"why_not_certified": "; ".join(why)}),
         "onset": onset,
         "Delta_over_L_max": Delta_over_L_max,
         "branch_class": sing["class"],
@@ -410,6 +418,9 @@ def solver_route(sheet, L_over_lambda: float, Delta_over_L_max: float | None = N
                      "the same by shooting from a clamped end to the centre (V even in phi); the solver's location "
                      "beside (bvp_Delta_over_lambda); solver: the float64 solver's points "
                      "(verify.bvp.primary.singular_points), not certified (grid_digits: two grids agree)",
+            "count_check": "the number of certified points of each parity against the solver's, found "
+                           "independently (the certified scan takes equal steps and could miss two zeros within "
+                           "one): agree is false where they differ",
             "primary_index": "stability index at fixed Delta of the primary branch on each interval between "
                              "the singular points (the solver's state at the midpoint; None, with why, where it "
                              "cannot be computed)",
@@ -420,8 +431,9 @@ def solver_route(sheet, L_over_lambda: float, Delta_over_L_max: float | None = N
                                "certified at two precisions, Delta_over_lambda_exact and P_exact the decimal "
                                "strings, end_angle phi(-L/2); grid_digits (route solver): the digits of Delta on "
                                "which the grid and 5/4 of it agree",
-            "thresholds": "the envelope theory's thresholds (leading order in l = lambda/L) and the relative "
-                          "difference of the first singular point of the same parity (solver_rel_diff)",
+            "thresholds": "the envelope theory's thresholds (order 1: leading order in l = lambda/L; order 2: "
+                          "with the next-order corrections) and the relative difference of the first singular "
+                          "point of the same parity (solver_rel_diff: point/threshold - 1)",
         },
     }
 
@@ -446,6 +458,10 @@ def _format_solver_route(res: dict) -> str:
             bvp = f"{p['bvp_Delta_over_lambda']:.10f}" if "bvp_Delta_over_lambda" in p else "(not found)"
             out.append(f"  {f'[{i}]':5s}{p['Delta_over_lambda_exact'][:24]:24s}  {p['P_exact'][:24]:24s}  "
                        f"{p['parity']:6s}  {p['digits']:6.0f}  {bvp}")
+        cc = res["count_check"]
+        counts = ", ".join(f"{par} {c['certified']} certified / {c['solver']} solver" for par, c in cc["by_parity"].items())
+        out.append(f"  count check against the solver: {counts}: "
+                   + ("agree" if cc["agree"] else "DISAGREE (a zero may be missed by the scan, or the solver's)"))
     else:
         out.append(_wrap(f"singular points of the primary branch at fixed Delta, Delta/L <= "
                          f"{res['Delta_over_L_max']:.4g}, from the solver (float64, not certified: "
@@ -463,10 +479,12 @@ def _format_solver_route(res: dict) -> str:
         out.append(f"  {iv['from']:.6f} .. {iv['to']:.6f}  {idx}")
     if res["thresholds"]:
         out.append("")
-        out.append("envelope thresholds (leading order in lambda/L) against the first point of their parity:")
+        out.append("envelope thresholds (order 1: leading order in lambda/L; 2: the next) against the first point "
+                   "of their parity:")
         for t in res["thresholds"]:
             diff = f"{t['solver_rel_diff']:+.3e}" if "solver_rel_diff" in t else "(no point)"
-            out.append(f"  {t['name']:48s} Delta/lambda = {t['Delta_over_lambda']:.6f}  point/threshold - 1: {diff}")
+            out.append(f"  {t['name']:48s} order {t['order']}  Delta/lambda = {t['Delta_over_lambda']:.6f}  "
+                       f"point/threshold - 1: {diff}")
     return "\n".join(out)
 
 

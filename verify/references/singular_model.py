@@ -43,8 +43,9 @@ Taylor series of order ~1.3 dps + 12, generated online (each coefficient of
 every node of the right-hand side from the lower ones: sums, Cauchy products
 and the sin/cos recurrence), step chosen from the last coefficients so that
 the truncation is below 10^-(dps + 4), MPFR arithmetic (gmpy2).  The scan in
-a is at ``dps_scan`` digits; each sign change is refined by the secant method
-at ``dps`` and at ``dps + extra`` digits, and the agreement of the two gives
+a is at ``dps_scan`` digits; each sign change is refined by the Illinois
+method at that precision and then, from its bracket, at ``dps`` and at
+``dps + extra`` digits, and the agreement of the two gives
 the certified digits (the order and the steps differ between them).
 
 Units: the model's (lambda/(2 pi) on a foundation).
@@ -420,16 +421,37 @@ class ModelSingularPoint:
     digits: float
 
 
-def _secant(f, x0, x1, f0, f1, rtol, maxiter=30):
-    for _ in range(maxiter):
-        if f1 == f0:
-            break
-        x2 = x1 - f1 * (x1 - x0) / (f1 - f0)
-        x0, f0 = x1, f1
-        x1, f1 = x2, f(x2)
-        if abs(x1 - x0) <= rtol * abs(x1):
-            return x1
-    return x1
+def _certify(make_f, x0, x1, dps_scan, dps, extra):
+    """A root of D in [x0, x1] (a sign change at ``dps_scan`` digits), at ``dps`` and at ``dps + extra`` digits.
+
+    ``make_f(d)`` returns D at d digits (a closure that follows the branch,
+    its Newton guess updated at each call).  The Illinois method first
+    brackets the root at ``dps_scan`` digits to its rounding level; each
+    higher precision then starts from that bracket, widened until D changes
+    sign across it (the root moves by the lower precision's rounding only), so
+    it needs a few evaluations, not a bisection from the scan's bracket.
+    Returns [root at dps, root at dps + extra].
+    """
+    with mpmath.workdps(dps_scan):
+        f = make_f(dps_scan)
+        x0, x1 = mpmath.mpf(x0), mpmath.mpf(x1)
+        root, width = _illinois(f, x0, x1, f(x0), f(x1), mpmath.mpf(10) ** (-dps_scan + 3))
+    found = []
+    for d in (dps, dps + extra):
+        with mpmath.workdps(d):
+            f = make_f(d)
+            w = max(mpmath.mpf(width), abs(root) * mpmath.mpf(10) ** (-dps_scan + 6))
+            for _ in range(8):
+                lo, hi = max(root - w, x0), min(root + w, x1)
+                flo, fhi = f(lo), f(hi)
+                if mpmath.sign(flo) != mpmath.sign(fhi):
+                    break
+                w *= 100
+            else:
+                raise RuntimeError(f"the sign change of D near {mpmath.nstr(root, 12)} found at {dps_scan} digits "
+                                   f"is not seen at {d} digits")
+            found.append(_illinois(f, lo, hi, flo, fhi, mpmath.mpf(10) ** (-d + 3))[0])
+    return found
 
 
 def singular_points(sheet, L_over_lambda, Delta_over_L_max: float = 0.1, *, dps: int = 30, extra: int = 15,
@@ -466,21 +488,21 @@ def singular_points(sheet, L_over_lambda, Delta_over_L_max: float = 0.1, *, dps:
             break
         a += da
     points = []
-    for (a0, D0, Qa, Pa, _, _), (a1, D1, Qb, Pb, Delta1, _) in zip(rows, rows[1:]):
+    for (a0, D0, Qa, Pa, _, _), (a1, D1, _, _, _, _) in zip(rows, rows[1:]):
         if mpmath.sign(D0) == mpmath.sign(D1):
             continue
+        g = [(Qa, Pa)]
+
+        def make_f(d, g=g):
+            def f(x):
+                D, Q, P, _, _ = determinant(br, x, g[0], d)
+                g[0] = (Q, P)
+                return D
+            return f
+
         found = []
-        for d in (dps, dps + extra):
+        for d, root in zip((dps, dps + extra), _certify(make_f, a0, a1, dps_scan, dps, extra)):
             with mpmath.workdps(d):
-                g = [(mpmath.mpf(Qa), mpmath.mpf(Pa))]
-
-                def f(x):
-                    D, Q, P, Dl, par = determinant(br, x, g[0], d)
-                    g[0] = (Q, P)
-                    return D
-
-                x0, x1 = mpmath.mpf(a0), mpmath.mpf(a1)
-                root = _secant(f, x0, x1, f(x0), f(x1), mpmath.mpf(10) ** (-d + 3))
                 D, Q, P, Dl, par = determinant(br, root, g[0], d)
                 found.append((root, Dl, P, par))
         (r1, Dl1, P1, par1), (r2, Dl2, P2, par2) = found
@@ -488,11 +510,9 @@ def singular_points(sheet, L_over_lambda, Delta_over_L_max: float = 0.1, *, dps:
             lam = 2 * mpmath.pi
             digits = min(float(-mpmath.log10(abs(u / v - 1))) if u != v else dps + extra
                          for u, v in ((r1, r2), (Dl1, Dl2), (P1, P2)))
-            if Delta1 / L <= Delta_over_L_max or Dl2 / L <= Delta_over_L_max:
-                if Dl2 / L <= Delta_over_L_max:
-                    points.append(ModelSingularPoint(par2, mpmath.nstr(r2, dps + extra),
-                                                     mpmath.nstr(Dl2 / lam, dps + extra),
-                                                     mpmath.nstr(P2, dps + extra), min(digits, dps)))
+            if Dl2 / L <= Delta_over_L_max:
+                points.append(ModelSingularPoint(par2, mpmath.nstr(r2, dps + extra), mpmath.nstr(Dl2 / lam, dps + extra),
+                                                 mpmath.nstr(P2, dps + extra), min(digits, dps)))
     return points
 
 
@@ -627,18 +647,18 @@ def clamped_singular_points(sheet, L_over_lambda, Delta_over_L_max: float = 0.1,
         for parity in ("odd", "even"):
             if mpmath.sign(d0[parity]) == mpmath.sign(d1[parity]):
                 continue
+            g = [st0]
+
+            def make_f(d, g=g, parity=parity):
+                def f(x):
+                    dets, st = clamped_determinants(br, x, g[0], d)
+                    g[0] = st
+                    return dets[parity]
+                return f
+
             found = []
-            for d in (dps, dps + extra):
+            for d, root in zip((dps, dps + extra), _certify(make_f, D0, D1, dps_scan, dps, extra)):
                 with mpmath.workdps(d):
-                    g = [tuple(mpmath.mpf(v) for v in st0)]
-
-                    def f(x, parity=parity, g=g, d=d):
-                        dets, st = clamped_determinants(br, x, g[0], d)
-                        g[0] = st
-                        return dets[parity]
-
-                    x0, x1 = mpmath.mpf(D0), mpmath.mpf(D1)
-                    root, _ = _illinois(f, x0, x1, f(x0), f(x1), mpmath.mpf(10) ** (-d + 3))
                     _, st = clamped_determinants(br, root, g[0], d)
                     found.append((root, st[0], st[2]))
             (r1, b1, P1), (r2, b2, P2) = found

@@ -75,6 +75,7 @@ __all__ = [
     "run",
     "scene_format",
     "validate",
+    "with_model",
 ]
 
 LAMBDA = 2 * math.pi
@@ -99,6 +100,7 @@ class Scene:
     budget_s: float = 60.0
     xlabel: str = ""
     allow_missing: bool = False
+    model: object = None  # a SheetModel; None: the paper's sheet (fluid-hinged), drawn by every figure kind
 
 
 @dataclass(frozen=True)
@@ -116,6 +118,7 @@ class FigureSpec:
     tolerance_floor: float
     floor_reason: str
     builder: Callable
+    models: bool = False  # True: the figure takes any sheet model (field 'model'); False: the paper's sheet only
 
 
 # Filled by the figure() decorators of .builtin; read it through _figures() (or the module attribute
@@ -125,12 +128,12 @@ _BUILTIN: dict[str, dict] = {}
 
 
 def figure(key, *, caption, x, quantities, x_domain, lengths="odd", max_lengths=6, snapshots=False,
-           tolerance_floor=1e-10, floor_reason=""):
+           tolerance_floor=1e-10, floor_reason="", models=False):
     """Register the builder of a figure kind (decorator)."""
 
     def deco(fn):
         _FIGURES[key] = FigureSpec(key, caption, x, tuple(quantities), x_domain, lengths, max_lengths, snapshots,
-                                  tolerance_floor, floor_reason, fn)
+                                  tolerance_floor, floor_reason, fn, models)
         return fn
 
     return deco
@@ -274,6 +277,9 @@ FIELDS: tuple = (
           "(printed, under the figure, in the CSV)"),
     Field("budget_s", "number", "> 0", "the time budget in seconds (reported against the measured time; never "
           "enforced)"),
+    Field("model", "string", "a built-in model (python -m verify models) or a model file (.toml, a path relative to "
+          "the scene file); other than fluid-hinged only for the figures marked 'any model'",
+          "the sheet model (python -m verify scene --model overrides it)", default_text="fluid-hinged"),
 )
 _FIELDS = tuple(f.key for f in FIELDS)
 _REQUIRED = tuple(f.key for f in FIELDS if f.required)
@@ -296,6 +302,10 @@ QUANTITY_DOC: dict = {
     ("fig06", "A"): "amplitudes A/lambda (wrinkles), A0/lambda and A1/lambda (fold) against Delta/L",
     ("fig07", "A0"): "the fold amplitude A0/lambda = |h(0)|/lambda against Delta/lambda, and the infinite sheet's",
     ("fig07", "A1"): "the fold amplitude A1/lambda = |h(pi)|/lambda against Delta/lambda, and the infinite sheet's",
+    ("primary", "P"): "the load P against Delta/lambda along the model's primary branch (the solver), stable "
+                      "(solid) or not (dashed) at fixed Delta, with its singular points, the flat state's onset load "
+                      "and the envelope thresholds",
+    ("primary", "A"): "the largest deflection max|h|/lambda along the same branch, with its singular points",
     ("fig08", "h_ratio"): "h(+-L/2)/h(0) of the exact symmetric solution of App. A against Delta/lambda (signed and "
                           "absolute), the dots at Delta_F",
     ("fig09", "h"): "profiles h/lambda against x/lambda at the snapshots: the exact localized solution (App. A) "
@@ -495,7 +505,57 @@ def validate(fields: dict, where: str = "scene") -> Scene:
         if bs <= 0:
             raise ValueError(f"{where}: field 'budget_s' must be > 0 seconds, got {bs!r}")
         out["budget_s"] = bs
-    return Scene(**out)
+    if "model" in fields:
+        out["model"] = _model_field(fields["model"], where)
+    scene = Scene(**out)
+    check_model(scene, spec, where)
+    return scene
+
+
+def _model_field(v, where):
+    """The SheetModel of field 'model': a built-in name or a .toml file (relative to the scene file's folder)."""
+    from pathlib import Path
+
+    from asymptotics.model import FLUID_HINGED
+    from asymptotics.model_text import resolve
+
+    if not isinstance(v, str) or not v:
+        raise ValueError(f"{where}: field 'model' must be a built-in model name or a .toml file, got {v!r}")
+    if v.endswith(".toml") and not Path(v).is_absolute() and Path(where).suffix in (".toml", ".json"):
+        v = str(Path(where).parent / v)
+    try:
+        sheet = resolve(v)
+    except ValueError as exc:
+        raise ValueError(f"{where}: field 'model': {exc}") from None
+    return None if sheet == FLUID_HINGED else sheet
+
+
+def check_model(scene: Scene, spec: FigureSpec, where: str = "scene") -> None:
+    """``ValueError`` if the scene's model is not the paper's and its figure kind draws the paper's sheet only."""
+    if scene.model is not None and not spec.models:
+        takes = sorted(k for k, f in _figures().items() if f.models)
+        raise ValueError(f"{where}: field 'model' for {spec.key} must be fluid-hinged (the figure draws the paper's "
+                         f"sheet: its exact and envelope solutions), got {scene.model.name!r}; the figure kinds "
+                         f"that take any model: {takes}")
+
+
+def with_model(scene: Scene, sheet, where: str = "--model") -> Scene:
+    """The scene on another sheet model (``python -m verify scene --model``), checked against its figure kind.
+
+    On a model other than the scene's own the output is named NAME-MODEL (so that it does not overwrite the
+    scene's own figure).
+    """
+    import dataclasses
+
+    from asymptotics.model import FLUID_HINGED
+
+    model = None if sheet == FLUID_HINGED else sheet
+    name = scene.name if model == scene.model else f"{scene.name}-{sheet.name}"
+    if not _NAME.match(name):
+        raise ValueError(f"{where}: the output name {name!r} (scene name and model name) must be {NAME_RULE}")
+    out = dataclasses.replace(scene, model=model, name=name)
+    check_model(out, _figures()[scene.figure], where)
+    return out
 
 
 # --------------------------------------------------------------------------- the format, written out
@@ -520,6 +580,8 @@ def _figure_rows():
             dom = spec.x_domain((1.5,))[2]
             lengths = ("exactly 1" if spec.max_lengths == 1 else f"1 to {spec.max_lengths}") + (
                 ", each N/2 with N odd >= 3 ('odd')" if spec.lengths == "odd" else "")
+        if spec.models:
+            lengths += "; any model"
         qs = [(q, QUANTITY_DOC.get((key, q), "")) for q in spec.quantities]
         yield key, spec, dom, lengths, qs
 
@@ -657,6 +719,6 @@ def run(scene: Scene, *, quick: bool = False, progress: bool = False) -> Result:
 
 def _figures() -> dict:
     """The registry of figure kinds, after .builtin has filled it."""
-    from . import builtin  # noqa: F401  (registers the figures and the built-in scenes)
+    from . import builtin, primary  # noqa: F401  (register the figures and the built-in scenes)
 
     return _FIGURES

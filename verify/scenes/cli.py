@@ -1,7 +1,8 @@
 """``python -m verify scene``: render a built-in scene or a user's scene file.
 
-``python -m verify scene NAME [--out DIR] [--quick]`` writes ``DIR/NAME.png`` and ``DIR/NAME.csv``
-(default ``report/scenes/``); ``--list`` lists the built-in scenes; ``--file my_scene.toml`` (or ``.json``)
+``python -m verify scene NAME [--out DIR] [--quick] [--model M [--param NAME=VALUE ...]]`` writes
+``DIR/NAME.png`` and ``DIR/NAME.csv`` (default ``report/scenes/``); ``--model`` draws the scene on another
+sheet model, for the figure kinds that take one (``primary``); ``--list`` lists the built-in scenes; ``--file my_scene.toml`` (or ``.json``)
 renders a user's scene; ``--all`` renders every built-in scene.  The measured time is printed
 against the scene's budget.  ``--help`` ends with the scene file format and every figure kind with its
 quantities (:func:`verify.scenes.scene_format`); ``--schema`` prints the same as Markdown, and
@@ -52,6 +53,10 @@ def add_parser(subparsers):
     p.add_argument("--out", default="report/scenes", help="output folder (default: report/scenes/)")
     p.add_argument("--quick", action="store_true", help="low resolution (fewer points, lengths, nodes)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
+    p.add_argument("--model", default=None, help="draw the scene on this sheet model (a built-in model or a .toml "
+                   "file), for the figure kinds that take any model (primary); default: the scene's own")
+    p.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                   help="set a parameter of the --model (repeatable)")
     p.add_argument("--schema", nargs="?", const="-", default=None, metavar="README",
                    help="print the scene file format as Markdown, or rewrite its section in the file README")
     return p
@@ -114,6 +119,15 @@ def main(args) -> int:
             scenes = [get(n) for n in names()]
         else:
             scenes = [get(args.name)]
+        if args.param and args.model is None:
+            raise ValueError("--param sets a parameter of --model: give --model too")
+        if args.model is not None:
+            from asymptotics import model_text
+
+            from . import with_model
+
+            sheet = model_text.resolve(args.model, model_text.parse_params(args.param))
+            scenes = [with_model(sc, sheet) for sc in scenes]
     except (ValueError, OSError) as exc:
         return _err(exc)
     from .render import render
