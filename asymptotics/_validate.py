@@ -230,18 +230,20 @@ def check_delta_fold(Delta, L, Delta_F):
     """Raise ``ValueError`` unless Delta_F <= Delta < L: the fold branch exists only there.
 
     A ``Delta`` within 4 float64 ulps below ``Delta_F`` is accepted as
-    ``Delta_F`` (the rounding of ``4 pi^2/L`` differs by an ulp between
-    float64 and a correctly rounded mpmath value).
+    ``Delta_F`` (the rounding of ``Delta_F``, 4 pi^2/L for the paper's
+    sheet, differs by an ulp between float64 and a correctly rounded mpmath
+    value).
     """
     d, ll, df = np.broadcast_arrays(np.asarray(Delta, dtype=float), np.asarray(L, dtype=float),
                                     np.asarray(Delta_F, dtype=float))
     nonfinite = ~np.isfinite(d)
     if np.any(nonfinite):
-        raise ValueError(f"Delta must be finite and lie in [Delta_F, L) = [4 pi^2/L, L), got {fmt(d[nonfinite].ravel()[0])}")
+        raise ValueError(f"Delta must be finite and lie in [Delta_F, L) (Delta_F = {fmt(df.ravel()[0])}, the fold "
+                         f"threshold), got {fmt(d[nonfinite].ravel()[0])}")
     # Delta_F itself is rounded (4 pi^2/L in float64, or an mpmath value rounded to float): a Delta up to
     # 4 float64 ulps below it is Delta_F (the kernels then return m = 0).
     bad = (d < df * (1.0 - 8.9e-16)) | (d >= ll)
     if np.any(bad):
-        raise ValueError(f"Delta must lie in [Delta_F, L) = [4 pi^2/L, L), got Delta = {fmt(d[bad].ravel()[0])} "
+        raise ValueError(f"Delta must lie in [Delta_F, L) (the fold threshold Delta_F), got Delta = {fmt(d[bad].ravel()[0])} "
                          f"(Delta_F = {fmt(df[bad].ravel()[0])}, L = {fmt(ll[bad].ravel()[0])})")
     return Delta

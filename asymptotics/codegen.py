@@ -85,7 +85,7 @@ from .rewrites import (
     two_minus_P_in_Y,
 )
 
-__all__ = ["Spec", "modules", "render", "generate", "main", "OUT_DIR", "cheap_form", "fold_weak_series",
+__all__ = ["Spec", "modules", "model_modules", "model_module", "cache_dir", "render", "generate", "main", "OUT_DIR", "cheap_form", "fold_weak_series",
            "SERIES_ORDERS", "landau_closed_form", "landau_split_series", "landau_series_tail_bound",
            "LANDAU_SWITCH_M", "LANDAU_SERIES_ORDER"]
 
@@ -305,10 +305,32 @@ def _fold_table_lines():
     return lines + [")"]
 
 
-def _fold_specs():
+def _fold_branch(sheet):
+    """The fold branch of a model's envelope (:func:`asymptotics.fold.derive` of its engine density), checked.
+
+    The paper's through ``fold.derive()``; another model's from its own envelope density.  The fold
+    branch's load P = 2 - eps^2 and the hinged envelope ends assume P_W = 2, k_c = 1 and Neumann envelope
+    ends: anything else is a ``ValueError`` that says which.
+    """
+    from . import fold, multiscale
+
+    if sheet is None or sheet == model.FLUID_HINGED:
+        return fold.derive(), True
+    lo = multiscale.leading_order(sheet)
+    if lo.P_W != 2 or lo.k_c != 1:
+        raise ValueError(f"model {sheet.name!r}: its neutral curve has P_W = {lo.P_W}, k_c = {lo.k_c}; the fold "
+                         "branch's code is derived for P_W = 2, k_c = 1 (P = 2 - eps^2, the carrier cos s)")
+    kind = multiscale.envelope_end_conditions(sheet)["kind"]
+    if kind != "neumann":
+        raise ValueError(f"model {sheet.name!r}: its envelope ends are {kind}, not H' = 0; the fold branch "
+                         "(the dn solution with the hinged quantisation, Eq. (bcm)) does not apply")
+    return fold.derive(multiscale.envelope_density(sheet)), False
+
+
+def _fold_specs(sheet=None):
     from . import fold
 
-    b = fold.derive()
+    b, paper = _fold_branch(sheet)
     fm = fold.m
 
     def comp(e):
@@ -321,35 +343,65 @@ def _fold_specs():
         raise ArithmeticError(f"Delta is not (E K) times a function of L: {b.Delta}")
     t = sp.Symbol("tn")
     r = sp.Symbol("r", positive=True)
+    # m(tau), tau = Delta/scale = E K, is the same for every model (E K = pi^2/4 at m = 0): the inversion's
+    # variable t = L (Delta - Delta_F)/pi^2 of the paper's sheet is t = 16 tau/pi^2 - 4 in general
+    DF = b.Delta_F.subs(fold.L, L)
+    if sp.simplify(DF / scale.subs(fold.L, L) - sp.pi**2 / 4) != 0:
+        raise ArithmeticError(f"Delta_F = {DF} is not (pi^2/4) times the scale {scale} of Delta = scale E K")
+    tscale = sp.simplify(16 / (sp.pi**2 * scale.subs(fold.L, L)))
+    t_paper = sp.simplify(tscale - L / sp.pi**2) == 0
     m_start = sp.horner(fold_weak_series(3)["m_of_r"], wrt=r).subs(r, sp.sqrt(t))
-    sub = {"scale": scale.subs(fold.L, L), "DF": b.Delta_F.subs(fold.L, L), "start": m_start}
+    sub = {"scale": scale.subs(fold.L, L), "DF": DF, "start": m_start}
+    if not t_paper:
+        sub["tscale"] = tscale
+    t_f64 = ("t = L * (Delta - ({DF})) / numpy.pi**2" if t_paper else "t = ({tscale}) * (Delta - ({DF}))")
+    t_mp = ("tn = max(L * (Delta - ({DF})) / mpmath.pi**2, 0)  # < 0 by rounding at Delta_F" if t_paper
+            else "tn = max(({tscale}) * (Delta - ({DF})), 0)  # < 0 by rounding at Delta_F")
+    # the mpmath inversion starts from the float64 one of the same model's module
+    f64_import = ("from asymptotics._generated.fold_f64 import _fold_m_m1_of_delta" if paper
+                  else "from .fold_f64 import _fold_m_m1_of_delta")
+    if paper:
+        doc = {"P": "Load on the fold branch, Eq. (pressure-fold).",
+               "delta": "Displacement Delta = 16 E K/L, Eq. (Deltafold).",
+               "xi": "Localization length xi, Eq. (localization-length).",
+               "profile": "Profile h(s) on the fold branch, Eq. (localized-profile).",
+               "DF": "Delta_F = 4 pi^2/L", "t": "t = L (Delta - Delta_F)/pi^2", "tau": "Delta L/16"}
+    else:
+        of = f"of model {sheet.name} (the fold branch of its envelope, asymptotics.fold.derive)"
+        doc = {"P": f"Load on the fold branch {of}: P = {sp.sstr(b.P)}.",
+               "delta": f"Displacement on the fold branch {of}: Delta = {sp.sstr(b.Delta)}.",
+               "xi": f"Localization length xi {of}.",
+               "profile": f"Profile h(s) on the fold branch {of}.",
+               "DF": f"Delta_F = {sp.sstr(b.Delta_F)}",
+               "t": f"t = 16 tau/pi^2 - 4 = ({sp.sstr(tscale)}) (Delta - Delta_F)",
+               "tau": f"tau = Delta/({sp.sstr(sub['scale'])}) = E K"}
     origins = {f"fold_{name}_of_m": e.subs(fm, m).subs(fold.L, L)
                for name, e in (("P", b.P), ("delta", b.Delta), ("xi", b.xi), ("profile", h))}
     return _with_origins(origins, {m1: 1 - m}, [
-        Spec("fold_P_of_m", "m, L, m1=None", f"Load on the fold branch, Eq. (pressure-fold). {mdoc}",
+        Spec("fold_P_of_m", "m, L, m1=None", f"{doc['P']} {mdoc}",
              ["m", "L"], "m", comp(b.P)),
-        Spec("fold_delta_of_m", "m, L, m1=None", f"Displacement Delta = 16 E K/L, Eq. (Deltafold). {mdoc}",
+        Spec("fold_delta_of_m", "m, L, m1=None", f"{doc['delta']} {mdoc}",
              ["m", "L"], "m", comp(b.Delta)),
         Spec("fold_xi_of_m", "m, L, m1=None",
-             "Localization length xi, Eq. (localization-length). Takes the PARAMETER m in (0, 1), or m1 in (0, 1).",
+             f"{doc['xi']} Takes the PARAMETER m in (0, 1), or m1 in (0, 1).",
              ["m+", "L"], "m+", comp(b.xi)),
-        Spec("fold_profile_of_m", "s, m, L, m1=None", f"Profile h(s) on the fold branch, Eq. (localized-profile). {mdoc}",
+        Spec("fold_profile_of_m", "s, m, L, m1=None", f"{doc['profile']} {mdoc}",
              ["s", "m", "L"], "m", comp(h)),
         Spec("fold_m_m1_of_delta", "Delta, L",
-             "The PARAMETER m and its complement m1 at displacement Delta in [Delta_F, L), Delta_F = 4 pi^2/L: "
-             "float64: y = -log(m1) from a piecewise polynomial in sqrt(t), t = L (Delta - Delta_F)/pi^2, "
-             f"for Delta L/16 < {FOLD_LARGE_TAU:g}, and from the large-tau expansion of K and E beyond "
+             f"The PARAMETER m and its complement m1 at displacement Delta in [Delta_F, L), {doc['DF']}: "
+             f"float64: y = -log(m1) from a piecewise polynomial in sqrt(t), {doc['t']}, "
+             f"for {doc['tau']} < {FOLD_LARGE_TAU:g}, and from the large-tau expansion of K and E beyond "
              "(asymptotics.rewrites.fold_m_m1_of_tau; no iteration); mpmath: Newton in y (newton_fold_y_mp) from "
              "the float64 value (this function of fold_f64), or from the weak-localization series "
              "m = sqrt(8 t) + ... for t < 1e-5: 1.5 to 2.6 steps on average at 15 to 60 digits. "
              "Returns (m, m1).",
              ["L", "Delta_fold"], "",
              body={"f64": ["tau = Delta / ({scale})",
-                           "t = L * (Delta - ({DF})) / numpy.pi**2",
+                           t_f64,
                            *_fold_table_lines(),
                            f"return fold_m_m1_of_tau(tau, t, table, {FOLD_INVERSE_S!r})"],
                    "mp": ["tau = Delta / ({scale})",
-                          "tn = max(L * (Delta - ({DF})) / mpmath.pi**2, 0)  # < 0 by rounding at Delta_F",
+                          t_mp,
                           "# start: the weak-localization series for t < 1e-5 (error ~ t^(5/2); the float64 t has a",
                           "# relative error ~ eps/t there), beyond tau = 40 y = 2 (tau - log 4) (to 1e-33), else the",
                           "# float64 inversion (y to rounding)",
@@ -358,7 +410,7 @@ def _fold_specs():
                           "elif tau > 40:",
                           "    y0 = 2 * (tau - mpmath.log(4))",
                           "else:",
-                          "    from asymptotics._generated.fold_f64 import _fold_m_m1_of_delta",
+                          "    " + f64_import,
                           "    m0, m10 = (float(v) for v in _fold_m_m1_of_delta(float(Delta), float(L)))",
                           "    y0 = -mpmath.log1p(-m0) if m0 < 0.5 else -mpmath.log(m10)",
                           "return newton_fold_y_mp(tau, y0)"]},
@@ -820,8 +872,14 @@ def _render_mp(spec, printer):
     return "\n".join(lines) + "\n"
 
 
-def modules() -> dict:
-    """``{filename: (backend, [Spec, ...], description)}`` of everything generated."""
+def modules(sheet=None) -> dict:
+    """``{filename: (backend, [Spec, ...], description)}`` of everything generated for a model.
+
+    The paper's model (the default): every module.  Another model: the
+    modules its derivations give (:func:`model_modules`).
+    """
+    if sheet is not None and sheet != model.FLUID_HINGED:
+        return model_modules(sheet)[0]
     per, fo = _periodic_specs(), _fold_specs()
     return {
         "periodic_f64.py": ("f64", per, "The periodic branch of Sec. III (MODULUS k), float64."),
@@ -832,6 +890,45 @@ def modules() -> dict:
         "series_f64.py": ("f64", _series_specs(),
                           "Truncated series: the periodic branch in k and Delta/L, the fold branch in m and near Delta_F, float64."),
     }
+
+
+def model_modules(sheet) -> tuple:
+    """(modules, skipped) for a model other than the paper's.
+
+    ``modules`` as :func:`modules`: the fold branch of the model's envelope
+    (``fold_f64.py``, ``fold_mp.py``) where it applies; ``skipped``
+    ``{filename: reason}`` for the rest: the periodic branch needs an exact
+    periodic family declared by the model and proved for it
+    (:func:`asymptotics.periodic.derive`), and the limits and series modules
+    are derived for the paper's sheet only.
+    """
+    from . import periodic
+
+    out, skipped = {}, {}
+    name = sheet.name
+    try:
+        periodic.derive(sheet)
+    except ValueError as exc:
+        for f in ("periodic_f64.py", "periodic_mp.py"):
+            skipped[f] = str(exc)
+    else:
+        for f in ("periodic_f64.py", "periodic_mp.py"):
+            skipped[f] = f"model {name!r}: the periodic branch's code is generated for the paper's family only"
+    try:
+        fo = _fold_specs(sheet)
+    except ValueError as exc:
+        skipped["fold_f64.py"] = skipped["fold_mp.py"] = str(exc)
+    else:
+        out["fold_f64.py"] = ("f64", fo, f"The fold branch of the envelope of model {name} (PARAMETER m, "
+                                         "complement m1), float64.")
+        out["fold_mp.py"] = ("mp", fo, f"The fold branch of the envelope of model {name} (PARAMETER m, "
+                                       "complement m1), mpmath.")
+    for f in ("limits_f64.py", "series_f64.py"):
+        skipped[f] = f"model {name!r}: the infinite-sheet limit, the Landau energy and the series are generated " \
+                     "for the paper's sheet only"
+    if not out:
+        raise ValueError(f"model {name!r}: nothing to generate: " + "; ".join(sorted(set(skipped.values()))))
+    return out, skipped
 
 
 def _source_hash(specs) -> str:
@@ -845,17 +942,18 @@ _VALIDATE_IMPORT = ("from asymptotics._validate import (  # noqa: F401\n"
                     "    check_positive_int, checked, checked_parameter,\n)")
 
 
-def render() -> dict:
-    """``{filename: text}`` of every generated file (deterministic)."""
+def render(sheet=None) -> dict:
+    """``{filename: text}`` of every generated file of a model (default the paper's; deterministic)."""
     out = {}
     names = []
-    for fname, (backend, specs, desc) in modules().items():
+    paper = sheet is None or sheet == model.FLUID_HINGED
+    for fname, (backend, specs, desc) in modules(sheet).items():
         specs = [x for x in specs if backend in x.backends]
         printer = _printer(backend)
         render_one = _render_f64 if backend == "f64" else _render_mp
         body = [render_one(spc, printer) for spc in specs]
         imports = sorted(set(printer.module_imports) | ({"numpy"} if backend == "f64" else {"mpmath"}))
-        head = _stamp(desc, _source_hash(specs))
+        head = _stamp(desc, _source_hash(specs), None if paper else sheet)
         lines = [head, "from __future__ import annotations", ""]
         lines += [f"import {mod}" for mod in imports]
         lines += ["", _VALIDATE_IMPORT]
@@ -869,20 +967,38 @@ def render() -> dict:
         out[fname] = text
         names.append(fname)
     out["__init__.py"] = _stamp("Generated numeric modules; see README.md.", hashlib.sha256(
-        "\n".join(sorted(out[f] for f in names)).encode()).hexdigest()) + (
+        "\n".join(sorted(out[f] for f in names)).encode()).hexdigest(), None if paper else sheet) + (
         "\n__all__ = %r\n" % sorted(f[:-3] for f in names))
-    out["README.md"] = README
+    out["README.md"] = README if paper else _model_readme(sheet)
     return out
 
 
-def _stamp(desc, digest):
+def _stamp(desc, digest, sheet=None):
+    how = "python -m asymptotics.codegen" if sheet is None else \
+        f"python -m asymptotics.codegen --model MODEL --out DIR, the model below"
     return (
         f'"""{desc}\n\n'
-        f"Generated by {GENERATOR} (regenerate: python -m asymptotics.codegen) -- DO NOT EDIT.\n"
+        f"Generated by {GENERATOR} (regenerate: {how}) -- DO NOT EDIT.\n"
         f"SymPy version: {sp.__version__}\n"
-        f"Source expressions SHA-256: {digest}\n"
+        + ("" if sheet is None else f"Model: {sheet.name}, key {sheet.key}\n")
+        + f"Source expressions SHA-256: {digest}\n"
         '"""\n'
     )
+
+
+def _model_readme(sheet) -> str:
+    """The README of a model's generated folder: what was generated, and why the rest was not."""
+    mods, skipped = model_modules(sheet)
+    lines = [f"# Generated code of the sheet model {sheet.name} -- do not edit", "",
+             f"Written by `asymptotics/codegen.py` (`python -m asymptotics.codegen --model ...`) from the "
+             f"derivations of the model (key {sheet.key}); each `.py` file carries the same stamp as the paper's "
+             "modules. The folder is a package: import its modules as `FOLDER.fold_f64` with its parent on "
+             "`sys.path`.", "", "## The model", "", "```toml", sheet.text().rstrip(), "```", "",
+             "## Generated", ""]
+    lines += [f"- `{f}`: {d}" for f, (_, _, d) in mods.items()]
+    lines += ["", "## Not generated", ""]
+    lines += [f"- `{f}`: {why}" for f, why in skipped.items()]
+    return "\n".join(lines) + "\n"
 
 
 README = """# asymptotics/_generated -- generated code, do not edit
@@ -911,24 +1027,102 @@ def _write_atomic(path: Path, text: str):
     os.replace(tmp, path)
 
 
-def generate(out_dir: Path | str = OUT_DIR) -> list:
-    """Write every generated file into ``out_dir`` (atomically); return the paths."""
+def generate(out_dir: Path | str = OUT_DIR, sheet=None) -> list:
+    """Write every generated file of a model (default the paper's) into ``out_dir`` (atomically); return the paths.
+
+    Another model's code never goes to the package's own folder (:data:`OUT_DIR`, the paper's).
+    """
     out_dir = Path(out_dir)
+    if sheet is not None and sheet != model.FLUID_HINGED and out_dir.resolve() == OUT_DIR.resolve():
+        raise ValueError(f"--out: {OUT_DIR} holds the paper's generated modules; write model {sheet.name!r}'s "
+                         "elsewhere")
+    text_of = render(sheet)
     out_dir.mkdir(parents=True, exist_ok=True)
     paths = []
-    for fname, text in render().items():
+    for fname, text in text_of.items():
         p = out_dir / fname
         _write_atomic(p, text)
         paths.append(p)
     return paths
 
 
+def cache_dir() -> Path:
+    """Where :func:`model_module` keeps the generated modules of models other than the paper's.
+
+    ``$WRINKLES_FOLDS_CACHE`` if set, else ``~/.cache/wrinkles-folds``.
+    """
+    env = os.environ.get("WRINKLES_FOLDS_CACHE")
+    return Path(env) if env else Path.home() / ".cache" / "wrinkles-folds"
+
+
+def model_module(sheet, name: str):
+    """The generated module ``name`` (e.g. ``"fold_f64"``) of a model, generated on first use and cached.
+
+    The paper's model: :mod:`asymptotics._generated`.  Another model: its
+    modules are generated (:func:`generate`) into a folder of
+    :func:`cache_dir` named by the model's key and the SymPy version (the
+    generated text depends on nothing else), written to a temporary folder
+    and renamed into place, then imported as a package.  A module the model
+    does not have is a ``ValueError`` with the reason (:func:`model_modules`).
+    """
+    import importlib.util
+
+    if sheet is None or sheet == model.FLUID_HINGED:
+        return importlib.import_module(f"asymptotics._generated.{name}")
+    fname = name + ".py"
+    pkg = f"_wf_gen_{sheet.key}_{sp.__version__.replace('.', '_')}"
+    folder = cache_dir() / pkg
+    if not (folder / fname).is_file():
+        mods, skipped = model_modules(sheet)
+        if fname not in mods:
+            raise ValueError(skipped.get(fname, f"model {sheet.name!r}: no generated module {name!r}"))
+        import tempfile
+
+        cache_dir().mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(prefix=pkg + ".", dir=cache_dir()))
+        generate(tmp, sheet)
+        try:
+            os.replace(tmp, folder)
+        except OSError:  # another process put it there first: use theirs
+            import shutil
+
+            shutil.rmtree(tmp, ignore_errors=True)
+    full = f"{pkg}.{name}"
+    if full in sys.modules:
+        return sys.modules[full]
+    if pkg not in sys.modules:
+        spec = importlib.util.spec_from_file_location(pkg, folder / "__init__.py",
+                                                      submodule_search_locations=[str(folder)])
+        mod = importlib.util.module_from_spec(spec)
+        sys.modules[pkg] = mod
+        spec.loader.exec_module(mod)
+    return importlib.import_module(full)
+
+
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m asymptotics.codegen", description="Regenerate asymptotics/_generated/.")
-    ap.add_argument("--out", default=str(OUT_DIR), help="output folder (default: asymptotics/_generated)")
+    ap = argparse.ArgumentParser(prog="python -m asymptotics.codegen",
+                                 description="Regenerate asymptotics/_generated/ (the paper's model), or write the "
+                                             "generated modules of another sheet model to a folder of its own.")
+    ap.add_argument("--out", default=None, help="output folder (default: asymptotics/_generated, the paper's; "
+                                                "required with another --model)")
+    ap.add_argument("--model", default="fluid-hinged", help="a built-in model or a .toml file (default fluid-hinged)")
+    ap.add_argument("--param", action="append", default=[], metavar="NAME=VALUE", help="set a model parameter")
     args = ap.parse_args(argv)
-    for p in generate(args.out):
+    from .model_text import parse_params, resolve
+
+    try:
+        sheet = resolve(args.model, parse_params(args.param))
+        if sheet != model.FLUID_HINGED and args.out is None:
+            raise ValueError(f"--out is required with --model {sheet.name} (asymptotics/_generated is the paper's)")
+        paths = generate(OUT_DIR if args.out is None else args.out, sheet)
+    except ValueError as exc:
+        print(f"python -m asymptotics.codegen: {exc}", file=sys.stderr)
+        return 2
+    for p in paths:
         print(p)
+    if sheet != model.FLUID_HINGED:
+        for f, why in model_modules(sheet)[1].items():
+            print(f"not generated: {f}: {why}")
     return 0
 
 

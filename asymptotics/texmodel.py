@@ -165,12 +165,22 @@ def _thresholds_section(sheet) -> list:
         out.append(f"Not derived for this model: {_esc(str(exc))}.\n")
         return out
     out.append("The branches the amplitude equation lets bifurcate from the wrinkles for $L = N\\pi$ "
-               "(\\texttt{asymptotics.thresholds}), series in $l = \\lambda/L$:\n\n")
-    out.append("\\begin{tabular}{lll}\n branch & $\\Delta/\\lambda$ & $P$ \\\\ \\hline\n")
+               "(\\texttt{asymptotics.thresholds}), series in $l = \\lambda/L$, at leading order and with "
+               "the next-order corrections (the $\\epsilon^6$ functional, \\texttt{multiscale.next\\_order}):\n\n")
+    try:
+        rows2 = thresholds(sheet, order=2)
+    except (ValueError, AssertionError) as exc:
+        rows2 = None
+        why = str(exc)
+    out.append("\\begin{tabular}{llll}\n branch & order & $\\Delta/\\lambda$ & $P$ \\\\ \\hline\n")
+    by_name = {} if rows2 is None else {b["name"]: b for b in rows2}
     for b in rows:
-        out.append(f" {_esc(b['name'])} & ${sp.latex(sp.sympify(b['Delta_over_lambda']))}$ & "
-                   f"${sp.latex(sp.sympify(b['P']))}$ \\\\\n")
+        for bb in (b,) if b["name"] not in by_name else (b, by_name[b["name"]]):
+            out.append(f" {_esc(bb['name'])} & {bb['order']} & ${sp.latex(sp.sympify(bb['Delta_over_lambda']))}$ & "
+                       f"${sp.latex(sp.sympify(bb['P']))}$ \\\\\n")
     out.append("\\end{tabular}\n")
+    if rows2 is None:
+        out.append(f"\n The next order is not derived for this model: {_esc(why)}.\n")
     return out
 
 

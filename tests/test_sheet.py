@@ -273,7 +273,12 @@ def test_fold_envelope_against_the_mpmath_inversion():
     (lambda: Sheet(float("inf")), r"^L_over_lambda must be finite"),
     (lambda: Sheet(3.5, model="fluid-clamped").wrinkle(0.1),
      r"^model 'fluid-clamped': Sheet.wrinkle is the exact wrinkle of the paper's sheet .* no exact family"),
-    (lambda: Sheet(3.5, model="winkler-hinged").fold(0.5), r"^model 'winkler-hinged': Sheet.fold is the paper's sheet's"),
+    (lambda: Sheet(3.5, model="winkler-hinged").fold(0.8, method="full"),
+     r"^model 'winkler-hinged': Sheet.fold\(method='full'\) is the paper's sheet's"),
+    (lambda: Sheet(3.5, model="winkler-hinged").fold(0.5),
+     r"^Delta_over_lambda must lie in \[Delta_F/lambda, L/lambda\) = \[0.57142857, 3.5\) on the fold branch of "
+     r"model 'winkler-hinged'"),
+    (lambda: Sheet(3.5, model="fluid-clamped").fold(0.5), r"^model 'fluid-clamped': no envelope fold branch: .*dirichlet"),
     (lambda: Sheet(3.5, model="elastica"), r"^model 'elastica' has no foundation, hence no lambda for L_over_lambda"),
     (lambda: Sheet(3.5, model="fluid-clamped").Delta_F_over_lambda,
      r"^model 'fluid-clamped': no envelope threshold of the symmetric fold: .* dirichlet"),
@@ -341,6 +346,25 @@ def test_another_model_through_the_sheet():
     # the engine's threshold for this model (python -m asymptotics thresholds --model winkler-hinged: 2 l), read
     # through the property; its error against the certified points is tests/test_primary_singular.py's
     assert s.Delta_F_over_lambda == pytest.approx(2 / 1.5, rel=1e-15)
+
+
+def test_another_models_envelope_fold_is_its_generated_code(tmp_path, monkeypatch):
+    """Sheet(model="winkler-hinged").fold: the model's own generated fold module (asymptotics.codegen, generated on
+    first use into the cache folder).  Expected values: the paper's fold branch under the scaling of the Winkler
+    envelope (H'^2 + H^2/4 - H^4/32: the paper's under H -> sqrt 2 H), P the paper's at Delta/2 and the central
+    deflection sqrt 2 times the paper's there (tests/test_codegen_model.py checks the same on the modules)."""
+    monkeypatch.setenv("WRINKLES_FOLDS_CACHE", str(tmp_path))
+    w = Sheet(10.5, model="winkler-hinged")
+    D = np.array([2 / 10.5, 0.5, 1.0, 3.0])
+    f = w.fold(D)
+    p = Sheet(10.5).fold(D / 2)
+    assert f.model == "winkler-hinged" and np.all(f.P == f.P)
+    assert np.max(np.abs(f.P / p.P - 1)) <= 16 * EPS
+    assert np.max(np.abs(f.amplitude_over_lambda / (math.sqrt(2) * p.amplitude_over_lambda) - 1)) <= 16 * EPS
+    s = np.linspace(-5.25, 5.25, 11)
+    h, hp = w.fold(1.0).h_over_lambda(s), Sheet(10.5).fold(0.5).h_over_lambda(s)
+    assert np.max(np.abs(h - math.sqrt(2) * hp)) <= 16 * EPS * np.max(np.abs(h))
+    assert any(tmp_path.iterdir())  # the generated package went to the cache folder
 
 
 # --------------------------------------------------------------------------- self-contact

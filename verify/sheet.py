@@ -206,6 +206,8 @@ class EnvelopeFold:
     m1: object
     amplitude_over_lambda: object
     method: str = "envelope"
+    model: str = "fluid-hinged"
+    _code: object = field(default=fold_f64, repr=False)  # the model's generated fold module
 
     def h_over_lambda(self, s_over_lambda):
         """h/lambda of Eq. (localized-profile) at ``s_over_lambda`` from the centre (broadcast against the state)."""
@@ -213,7 +215,7 @@ class EnvelopeFold:
         s = _real("s_over_lambda", s_over_lambda, -half, half)
         s, m, m1 = np.broadcast_arrays(s, np.asarray(self.m, dtype=float), np.asarray(self.m1, dtype=float))
         L = _to_L(self.L_over_lambda)
-        return _out(_to_lambda(fold_f64.fold_profile_of_m(_to_L(s), None, L, m1=m1)))
+        return _out(_to_lambda(self._code.fold_profile_of_m(_to_L(s), None, L, m1=m1)))
 
 
 @dataclass(frozen=True)
@@ -377,14 +379,16 @@ class Sheet:
         return self._Delta_F
 
     def _paper_only(self, what):
+        if not self._paper and what == "fold(method='envelope')":
+            return
         if not self._paper:
             raise ValueError(f"model {self.model!r}: Sheet.{what} is the exact wrinkle of the paper's sheet "
                              "(fluid-hinged, its Jacobi family); this model has no exact family in the toolkit: use "
                              "Sheet.solve or Sheet.transitions (the full problem, generated from the model)"
                              if what == "wrinkle" else
-                             f"model {self.model!r}: Sheet.{what} is the paper's sheet's (fluid-hinged: its envelope "
-                             "fold's generated code, its fold branch of the full problem); use Sheet.solve or "
-                             "Sheet.transitions (the full problem, generated from the model)")
+                             f"model {self.model!r}: Sheet.{what} is the paper's sheet's (fluid-hinged: its fold "
+                             "branch of the full problem, from its exact periodic branch); use "
+                             "fold(method='envelope') (this model's envelope), Sheet.solve or Sheet.transitions")
 
     # ------------------------------------------------------------------ validation helpers
     def _scalar_length(self, what):
@@ -490,13 +494,15 @@ class Sheet:
         """
         if not isinstance(method, str) or method not in FOLD_METHODS:
             raise ValueError(f"method must be one of {FOLD_METHODS}, got {fmt(method)}")
-        self._paper_only("fold")
+        self._paper_only(f"fold(method={method!r})")
         self._odd_length(f"fold(method={method!r})")
         if method == "envelope":
             return self._fold_envelope(Delta_over_lambda)
         return self._fold_full(Delta_over_lambda)
 
     def _fold_envelope(self, Delta_over_lambda):
+        if not self._paper:
+            return self._fold_envelope_model(Delta_over_lambda)
         from verify.dispatch import _fold_P_delta_f64
 
         shown = (f"[lambda/L, L/lambda) = [{_g(1.0 / self._r)}, {fmt(self._r)})" if self._r.ndim == 0
@@ -515,6 +521,36 @@ class Sheet:
         P, m, m1 = _fold_P_delta_f64(Delta, L)
         A = np.abs(fold_f64.fold_profile_of_m(0.0, None, L, m1=m1))
         return EnvelopeFold(self.L_over_lambda, _out(D), _out(P), _out(m), _out(m1), _out(_to_lambda(A)))
+
+    def _fold_envelope_model(self, Delta_over_lambda):
+        """The envelope fold of another model: its own generated code (asymptotics.codegen.model_module)."""
+        from asymptotics.codegen import model_module
+
+        try:
+            code = model_module(self.sheet, "fold_f64")
+        except ValueError as exc:
+            raise ValueError(f"model {self.model!r}: no envelope fold branch: {exc}") from None
+        lo = self.Delta_F_over_lambda
+        shown = (f"[Delta_F/lambda, L/lambda) = [{_g(lo)}, {fmt(self._r)})" if self._r.ndim == 0
+                 else "[Delta_F/lambda, L/lambda)")
+        D = _real("Delta_over_lambda", Delta_over_lambda, shown=shown)
+        D, r, lo = np.broadcast_arrays(D, self._r, np.asarray(lo, dtype=float))
+        bad = (D < lo * (1.0 - 8.9e-16)) | (D >= r) | ~np.isfinite(D)
+        if np.any(bad):
+            j = np.flatnonzero(bad.ravel())[0]
+            raise ValueError(f"Delta_over_lambda must lie in [Delta_F/lambda, L/lambda) = [{_g(lo.ravel()[j])}, "
+                             f"{fmt(r.ravel()[j])}) on the fold branch of model {self.model!r} (its envelope's "
+                             f"threshold Delta_F), got {fmt(D.ravel()[j])}")
+        L = _to_L(r)
+        Delta = np.maximum(_to_L(D), _to_L(lo))
+        m, m1 = code.fold_m_m1_of_delta(Delta, L)
+        if np.any(m1 < 1e-290):
+            raise ValueError(f"Delta_over_lambda up to {fmt(float(np.max(D)))}: so deep on the fold branch of model "
+                             f"{self.model!r} that m1 = 1 - m underflows in float64")
+        P = code.fold_P_of_m(m, L, m1=m1)
+        A = np.abs(code.fold_profile_of_m(0.0, None, L, m1=m1))
+        return EnvelopeFold(self.L_over_lambda, _out(D), _out(P), _out(m), _out(m1), _out(_to_lambda(A)),
+                            model=self.model, _code=code)
 
     def _fold_full(self, Delta_over_lambda):
         from verify.scenes import _compute as SC
