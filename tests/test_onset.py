@@ -49,6 +49,31 @@ def test_euler_elastica_buckling_loads(ends, closed):
             assert _close(g.P, want), (ends, g, want)
 
 
+@pytest.mark.parametrize("ends", [("hinged", "free"), ("free", "hinged"), ("clamped", "free"), ("free", "free")])
+def test_a_free_end_buckles_first_at_its_edge(ends):
+    """A free end on a Winkler foundation has an edge mode below the bulk load 2, at P = 1 on a long sheet.
+
+    Expected value, derived here: on a semi-infinite sheet the flat state's perturbation u = dh obeys
+    u'''' + P u'' + u = 0; for P < 2 its decaying roots r1, r2 = -a +- i b satisfy |r|^2 = 1, and the free
+    end's conditions u'' = 0, u''' + P u' = 0 on c1 e^(r1 s) + c2 e^(r2 s) have the determinant
+    r1 r2 (r2 - r1)(r1 r2 - P), zero iff P = r1 r2 = |r1|^2 = 1.  A finite sheet's edge load differs by the
+    overlap of the edge mode (decay rate a = 1/2) with the other end: e^(-L) for one free end, and a pair
+    split by e^(-L/2) for two.  (The scan used to start at the bulk minimum 2 and missed these loads.)
+    """
+    import math
+
+    sheet = M.BUILTIN["winkler-hinged"].with_ends(*ends, name="w-" + "-".join(ends))
+    L = 3.5 * 2 * math.pi
+    loads = onset_loads(sheet, L_over_lambda="3.5", count=3)
+    edge = [float(o.P) for o in loads if float(o.P) < 1.5]
+    assert len(edge) == (2 if ends == ("free", "free") else 1), loads
+    bound = 4 * math.exp(-L / 2) if ends == ("free", "free") else 4 * math.exp(-L)
+    assert all(abs(P - 1) <= bound for P in edge), (edge, bound)
+    assert all(o.digits >= 25 for o in loads)
+    if ends == ("free", "free"):
+        assert sorted(o.parity for o in loads if float(o.P) < 1.5) == ["even", "odd"]
+
+
 def test_length_needs_lambda_for_a_foundation():
     with pytest.raises(ValueError, match="no foundation"):
         onset_loads(M.BUILTIN["elastica"], L_over_lambda="1")
@@ -126,7 +151,9 @@ def test_transitions_without_a_certified_route_are_the_solvers():
     free = M.BUILTIN["winkler-hinged"].with_ends("free", "free", name="winkler-free")
     res = transitions(3.5, 0.02, sheet=free)
     assert res["route"] == "solver" and "free/free" in res["why_not_certified"]
-    # the second variation takes hinged or clamped left ends: the index is not computed, and says why
-    assert all(iv["index"] is None and "left end" in iv["why"] for iv in res["primary_index"])
+    # the primary branch is born from a free end's edge mode (P ~ 1, the lowest onset load), and the index
+    # (the second variation with the left end's dh as an unknown) is computed on every interval
+    assert float(res["onset"][0]["P"]) < 1.5
+    assert all(iv["index"] is not None for iv in res["primary_index"])
     assert all(p["kind"] in ("branch", "fold") for p in res["singular_points"])
     assert "not certified" in " ".join(format_text(res).split())

@@ -81,6 +81,42 @@ def test_flat_state_eigenvalues_at_fixed_load_are_the_sine_modes(M, p):
     assert np.allclose(got, want, rtol=rtol, atol=atol), report_bad({"j": np.arange(6)}, got, want, rtol, atol)
 
 
+@pytest.mark.parametrize("ends", [("free", "hinged"), ("hinged", "free"), ("free", "free"), ("clamped", "free")])
+def test_free_ends_second_variation_vanishes_at_the_onset_loads(ends):
+    """With a free end (the left one: dh(-L/2) an unknown of the form), the flat state's second variation at
+    fixed load has a zero eigenvalue exactly at the flat state's buckling loads.  Expected values: the lowest
+    two loads from the characteristic determinant at mpmath precision (verify.references.onset), a route that
+    shares nothing with the collocation's quadratic form; the load where the form's j-th eigenvalue crosses
+    zero is found by bisection (it decreases with P: d/dP of the form is -int dphi^2)."""
+    import numpy as np
+
+    from asymptotics import model as M
+    from tests.tolerances import tol
+    from verify.bvp.collocation import Solution, grid_for
+    from verify.bvp.stability import eigenvalues
+    from verify.references.onset import onset_loads
+
+    sheet = M.BUILTIN["winkler-hinged"].with_ends(*ends, name="w-" + "-".join(ends))
+    L = 3.5 * 2 * math.pi
+    g = grid_for(L, 36, model=sheet)
+    n = g.N + 1
+
+    def lam(P, j):
+        x = np.zeros(3 * n + 1)
+        x[-1] = P
+        return eigenvalues(Solution(g, x, 0.0), fixed="load", count=j + 1)[j]
+
+    rtol, _ = tol("onset load", "second-variation")
+    for j, o in enumerate(onset_loads(sheet, L_over_lambda="3.5", count=2)):
+        P_ex = float(o.P)
+        lo, hi = P_ex - 0.05, P_ex + 0.05
+        assert lam(lo, j) > 0 > lam(hi, j)
+        for _ in range(45):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if lam(mid, j) > 0 else (lo, mid)
+        assert abs(0.5 * (lo + hi) / P_ex - 1) <= rtol, (ends, j, 0.5 * (lo + hi), P_ex)
+
+
 def test_second_variation_converges_spectrally():
     # the lowest eigenvalues at a wrinkle between the two singular points, on four unrelated grids
     import numpy as np

@@ -165,6 +165,10 @@ TOLERANCES: dict[tuple[str, str, str], tuple[float, float, str]] = {
     # for the products and exact integration of dh, so spectral: against the flat state's sine modes
     # and across grids measured <= 2e-11 (L = 7 pi); 1e-9 leaves a margin of 50.
     ("eigenvalue", "second-variation", "float64"): (0.0, 1e-9, "measured 2e-11; spectral"),
+    # The flat state's buckling loads as the zeros of the discretised second variation at fixed load (free ends
+    # included: the left end's dh an unknown), against the characteristic determinant at mpmath precision
+    # (verify.references.onset), L/lambda = 3.5, 36 nodes per wavelength.
+    ("onset load", "second-variation", "float64"): (1e-10, 0.0, "measured 8.9e-12 worst (clamped-free, lowest)"),
     # The exact singular points (verify.references.singular, 30 certified digits) against the collocation
     # solver's own (float64): its continuation located them within 2.3e-11 .. 1.6e-9 (first points of
     # L/lambda = 4, 3.5, 3.25, from Delta ~ 0) and 6.3e-9 (the even point of 3.5); the tests interpolate

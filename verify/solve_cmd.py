@@ -3,8 +3,8 @@
 The primary branch is the branch born first from the flat state, followed by
 continuation in Delta (:mod:`verify.bvp.primary`; on a foundation through
 :meth:`verify.sheet.Sheet.solve`, in the paper's units).  Any model the solver takes
-(energy phi'^2/2 + V(phi, h); hinged, clamped or free ends, the left end not
-free): its equations are generated from the model (:mod:`verify.bvp.kernels`).
+(energy phi'^2/2 + V(phi, h); hinged, clamped or free ends): its equations
+are generated from the model (:mod:`verify.bvp.kernels`).
 Lengths are given over lambda (``--L-over-lambda``, ``--Delta-over-lambda``)
 or in the model's length unit (``--L``, ``--Delta``: lambda/(2 pi) for a sheet
 on a foundation; a sheet without one, the elastica, has no lambda: give

@@ -16,8 +16,9 @@ int [dphi'^2 + cos phi dh^2 - 2 h sin phi dh dphi + (Q sin phi - (h^2/2 + P) cos
 the Q term is the curvature of the constraint h' = sin phi, Q its
 multiplier from the collocation solution.  At a hinged (or free) end
 phi' = 0 is natural here, so no boundary row is needed; a clamped end adds
-the row dphi = 0 there, and a free right end drops dh(L/2) = 0 (h(-L/2) = 0
-is built into dh, so the left end must be hinged or clamped).  The form is discretised by
+the row dphi = 0 there, and a free right end drops dh(L/2) = 0; dh is
+integrated from the left end, so a free left end makes dh(-L/2) one more
+unknown (:func:`second_variation`).  The form is discretised by
 Gauss-Legendre quadrature (p + 2 points per element) of the nodal
 interpolants, which integrates the products exactly and keeps the
 eigenvalues spectrally accurate, and restricted to the null
@@ -168,24 +169,33 @@ def second_variation(sol, fixed: str = "Delta"):
     """(H, W, C): the discretised second variation, the mass matrix and the constraint rows.
 
     Integrals by Gauss-Legendre quadrature exact to degree 4p + 3 per
-    element; dh = int cos phi dphi by exact integration of the product on a
-    degree-2p grid (:func:`_element_operators`); constraint rows:
-    dh(L/2) = 0, int sin phi dphi = 0 (fixed Delta only) and the
-    continuity of dphi at element interfaces.
+    element; dh = dh(-L/2) + int cos phi dphi by exact integration of the
+    product on a degree-2p grid (:func:`_element_operators`); constraint
+    rows: dh(L/2) = 0 (unless the right end is free), int sin phi dphi = 0
+    (fixed Delta only), dphi = 0 at a clamped end and the continuity of dphi
+    at element interfaces.  The unknowns are dphi at the nodes, and the left
+    end's dh(-L/2) as one more (the last) where the left end is free (h(-L/2)
+    is not imposed); it carries no kinetic term, so its mass in W is set to 1:
+    the index (the negative eigenvalues of H on the constraints, Sylvester's
+    law) does not depend on that choice, the eigenvalues do.
     """
     if fixed not in ("Delta", "load"):
         raise ValueError(f"fixed must be 'Delta' or 'load', got {fixed!r}")
     g = sol.g
     kern = g.kern
     left, right = kern.ends
-    if left not in ("hinged", "clamped"):
-        raise ValueError(f"model {g.model.name!r}: the second variation takes a hinged or clamped left end "
-                         f"(h(-L/2) = 0), not {left!r}")
     phi, h, Q, P = sol.phi, sol.h, sol.Q, sol.P
     E, wq, EB, bL = _quadrature_operators(sol)
     phq, hq, Qq = E @ phi, E @ h, E @ Q
     sq, cq = np.sin(phq), np.cos(phq)
+    free_left = left == "free"
+    if free_left:  # dh(-L/2) one more unknown: dh = dh(-L/2) + EB dphi, and every nodal operator gains a column
+        EB = np.hstack([EB, np.ones((EB.shape[0], 1))])
+        E = sps.hstack([E, sps.csr_matrix((E.shape[0], 1))], format="csr")
+        bL = np.append(bL, 1.0)
     D = g.D if sps.issparse(g.D) else sps.csr_matrix(g.D)
+    if free_left:
+        D = sps.block_diag([D, sps.csr_matrix((1, 1))], format="csr")
     ED = (E @ D).tocsr()  # block diagonal
     a = kern.a(phq, sq, cq, hq, Qq, P)
     dg = sps.diags
@@ -198,6 +208,8 @@ def second_variation(sol, fixed: str = "Delta"):
     W = _dense(E.T @ dg(wq) @ E)
     W = 0.5 * (W + W.T)
     n = g.N + 1
+    if free_left:
+        W[n, n] = 1.0
     rows = [] if right == "free" else [bL]  # dh(L/2) = 0
     if fixed == "Delta":
         rows.append(E.T @ (wq * sq))
@@ -207,11 +219,15 @@ def second_variation(sol, fixed: str = "Delta"):
             r[node] = 1.0
             rows.append(r)
     rows += _continuity_rows(g)
+    if free_left:
+        rows = [r if len(r) == n + 1 else np.append(r, 0.0) for r in rows]
     return H, W, np.array(rows)
 
 
 def _reduced(sol, fixed):
     H, W, C = second_variation(sol, fixed)
+    if C.size == 0:  # no constraint (free ends at fixed load, one element)
+        return H, W, np.eye(H.shape[0])
     # scale the rows so that null_space's rank decision is not fooled by magnitudes
     C = C / np.linalg.norm(C, axis=1, keepdims=True)
     Z = sla.null_space(C)
@@ -238,6 +254,8 @@ def index(sol, fixed: str = "Delta", by_parity: bool = False):
     ev, V = sla.eigh(A, B, subset_by_value=(-np.inf, 0.0))
     out = {"even": 0, "odd": 0, "mixed": 0}
     _, _, EB, _ = _quadrature_operators(sol)
+    if Z.shape[0] == EB.shape[1] + 1:  # a free left end: dh(-L/2) is the last unknown
+        EB = np.hstack([EB, np.ones((EB.shape[0], 1))])
     for lam, vec in zip(ev, V.T):
         if lam >= 0:
             break

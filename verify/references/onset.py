@@ -247,6 +247,10 @@ def _illinois(f, a, b, fa, fb, rtol, maxiter=400):
     raise ArithmeticError(f"onset load: no convergence in {maxiter} steps on [{a}, {b}]")
 
 
+def _h_fixed_at_both_ends(sheet) -> bool:
+    return all(getattr(sheet, side).kind in ("hinged", "clamped") for side in ("left", "right"))
+
+
 def onset_loads(sheet: M.SheetModel, *, L=None, L_over_lambda=None, count: int = 3, P_max=None, dps: int = 30,
                 extra: int = 15, samples: int = 120) -> list:
     """The ``count`` lowest loads at which the flat state buckles, certified at two precisions.
@@ -267,7 +271,12 @@ def onset_loads(sheet: M.SheetModel, *, L=None, L_over_lambda=None, count: int =
     samples : int
         Points of the sign scan of D(P) on [P_lo, P_max], P_lo the infinite
         sheet's minimum load (:func:`dispersion_minimum`), clustered
-        quadratically at P_lo; around a local minimum of |D| without a sign
+        quadratically at P_lo, when h = 0 at both ends (hinged or clamped:
+        then no load lies below P_lo, since with u = dh, u u' = 0 at the ends,
+        int u'^2 = -int u u'' and int u''^2 + int u^2 >= 2 int u'^2); with an
+        end where h is free, edge modes lie below P_lo (a free end on a
+        Winkler foundation: P = 1), and ``samples - 1`` more points scan
+        (0, P_lo) evenly first.  Around a local minimum of |D| without a sign
         change (two close roots) the scan is refined 10-fold, three times.
         For a reflection-symmetric model with equal ends each parity class of
         h is scanned alone (half the sheet, the class's conditions at the
@@ -291,6 +300,10 @@ def onset_loads(sheet: M.SheetModel, *, L=None, L_over_lambda=None, count: int =
         pts = [P_lo + width * (mpmath.mpf(j) / samples) ** 2 for j in range(samples + 1)]
         # one cell below P_lo: a load at P_lo itself (L = N pi, hinged) lies inside the scan
         pts[0] = P_lo - width / samples**2
+        if not _h_fixed_at_both_ends(sheet) and P_lo > 0:
+            # an end where h is free has edge modes below the infinite sheet's minimum load (a free end on a
+            # Winkler foundation buckles at P = 1, half the bulk load 2): the scan starts at P = 0
+            pts = [P_lo * mpmath.mpf(j) / samples for j in range(1, samples)] + pts
         found = []
         for cls in classes:
             def D(P, cls=cls):
