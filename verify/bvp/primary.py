@@ -145,10 +145,14 @@ def singular_points(model, L: float, Delta_max: float, ppw: int = 36) -> dict:
     coarse, stopped, nodes = _located(model, L, Delta_max, ppw, parity)
     fine, _, _ = _located(model, L, Delta_max, int(math.ceil(ppw * 5 / 4)), parity)
     out = []
-    for j, (D, P, par, kind) in enumerate(coarse):
+    for D, P, par, kind in coarse:
         digits = None
-        if j < len(fine) and fine[j][2] == par:
-            diff = abs(fine[j][0] - D) / abs(D)
+        # its partner on the finer grid: the nearest point of the same parity (a point one grid misses must not
+        # shift the pairing of the others)
+        near = [f for f in fine if f[2] == par]
+        if near:
+            Df = min(near, key=lambda f: abs(f[0] - D))[0]
+            diff = abs(Df - D) / abs(D)
             digits = int(math.floor(-math.log10(diff))) if diff > 0 else 16
         out.append({"Delta": D, "P": P, "parity": par, "kind": kind, "digits": digits})
     return {"points": out, "stopped": stopped, "nodes": nodes, "class": parity}

@@ -559,7 +559,13 @@ def _solve_clamped(br, Delta, guess, dps):
     Delta = gmpy2.mpfr(str(Delta))
     Z0 = np.array([[z, z, z], [one, z, z], [z, z, z], [z, one, z], [z, z, one], [z, z, z]], dtype=object)
     tol = gmpy2.mpfr(10) ** (-(dps - 4))
+    start = (b, Q0, P)
     for _ in range(30):
+        if max(abs(u - v) for u, v in zip((b, Q0, P), start)) > 1 + abs(start[2]):
+            # the shot grows like exp(L/4): a guess off the branch's basin runs away, and the Taylor steps with it
+            raise RuntimeError(f"Newton on the clamped base state left the neighbourhood of its guess at Delta = "
+                               f"{mpmath.nstr(mpmath.mpf(str(Delta)), 10)} (b, Q0, P) = "
+                               f"{tuple(float(v) for v in start)}: the guess is off the branch")
         (y, Z), = _integrate(br, [z, b, z, Q0, z, P], Z0, [_half(br)], dps)
         r = np.array([y[0], y[3], 2 * y[4] - Delta], dtype=object)
         A = np.array([Z[0], Z[3], 2 * Z[5]], dtype=object)
@@ -597,51 +603,58 @@ def clamped_determinants(br, Delta, guess, dps):
         return out, tuple(mpmath.mpf(str(v)) for v in (b, Q0, P))
 
 
-def _clamped_start(br, Delta, dps):
-    """(b, Q0, P) at a small displacement: the lowest even onset load and its flat mode, scaled to Delta."""
-    from verify.references.onset import onset_loads
+def _solver_seeds(sheet, L_over_lambda, Delta_max):
+    """(Delta) -> (b, Q0, P) of the solver's primary branch (float64), and the Delta it reaches.
 
-    L = float(br.L_over_lambda) * 2 * math.pi
-    even = [o for o in onset_loads(br.sheet, L=L, count=4) if o.parity == "even"]
-    if not even:
-        raise RuntimeError(f"model {br.sheet.name!r}: no even flat-state mode among the lowest four")
-    P = mpmath.mpf(even[0].P)
-    with gmpy2.context(gmpy2.get_context(), precision=_bits(dps)):
-        z, one = gmpy2.mpfr(0), gmpy2.mpfr(1)
-        # the flat kernel (dpsi0, dQ0) with dphi = dQ = 0 at the centre: Q0 = ratio b
-        ratio = _flat_kernel_ratio(br, P, (1, 3), 0, _half(br), dps)
-        # its displacement at b = 1 (to second order): 2 int_0^(L/2) phi^2 / 2, phi from a unit-b linear shot
-        Zc = np.array([[z], [one], [z], [ratio], [z], [z]], dtype=object)
-        prog_b = gmpy2.mpfr("1e-8")
-        (y, _), = _integrate(br, [z, prog_b, z, ratio * prog_b, z, gmpy2.mpfr(str(P))], Zc, [_half(br)], dps)
-        per_b2 = 2 * y[4] / prog_b**2
-        b = gmpy2.sqrt(gmpy2.mpfr(str(Delta)) / per_b2)
-        return _solve_clamped(br, Delta, (b, ratio * b, P), dps)
+    The clamped branch is followed by shooting over L/2, whose linearisation
+    grows like exp(L/4): at L/lambda = 10.5 an extrapolated guess falls out of
+    Newton's basin once the fold localises.  The solver's state at the same
+    Delta (Newton on the collocation grid from the nearest continuation point)
+    is within its grid error of the branch, well inside the basin.
+    """
+    from verify.bvp import collocation as C
+    from verify.bvp.primary import primary_branch
+
+    L = float(L_over_lambda) * 2 * math.pi
+    start, pts = primary_branch(sheet, L, float(Delta_max), 36)
+    Ds = np.array([p.Delta for p in pts])
+
+    def seed(Delta):
+        j = int(np.argmin(np.abs(Ds - float(Delta))))
+        sol = C.newton(start.g, pts[j].y[:-1], float(Delta))
+        # the grid runs from s = +L/2 (node 0) to s = -L/2 (the last node), the shot from s = -L/2
+        b = float((start.g.D @ sol.phi)[-1])
+        return b, float(sol.Q[-1]), float(sol.P)
+
+    return seed, float(Ds.max()), pts.stopped
 
 
 def clamped_singular_points(sheet, L_over_lambda, Delta_over_L_max: float = 0.1, *, dps: int = 30, extra: int = 15,
-                            dps_scan: int = 20, scan: int = 48) -> list:
+                            dps_scan: int = 20, scan: int = 48, reach: list | None = None) -> list:
     """The singular points of a clamped model's symmetric primary branch, certified at two precisions.
 
     Each parity class has its own determinant (:data:`_CLAMPED`), so the
     parity of each point is that of the determinant that vanishes.  The scan
-    is in Delta, ``scan`` equal steps up to ``Delta_over_L_max`` L (the
-    branch is followed by Newton in (b, Q0, P) from the previous state,
-    extrapolated); ``a`` of each point is its end curvature b.
+    is in Delta, ``scan`` equal steps up to ``Delta_over_L_max`` L; at each
+    step Newton in (b, Q0, P) starts from the solver's state at that Delta
+    (:func:`_solver_seeds`), so the scan ends where the solver's branch does
+    (``reach``, if given a list, receives (Delta_over_lambda reached, why));
+    ``a`` of each point is its end curvature b.
     """
     L_lam = mpmath.mpf(str(L_over_lambda))
     br = clamped_branch(sheet, L_over_lambda)
     with mpmath.workdps(dps_scan):
         L = 2 * mpmath.pi * L_lam
         Ds_grid = [L * Delta_over_L_max * mpmath.mpf(i) / scan for i in range(1, scan + 1)]
-        guess = _clamped_start(br, Ds_grid[0], dps_scan)
-    rows, prev = [], None
+    seed, top, stopped = _solver_seeds(sheet, L_over_lambda, Delta_over_L_max * float(L))
+    if reach is not None:
+        reach.append((top / (2 * math.pi), "" if top >= float(Ds_grid[-1]) * (1 - 1e-9) else stopped))
+    Ds_grid = [Dl for Dl in Ds_grid if float(Dl) <= top]
+    rows = []
     for Dl in Ds_grid:
         with mpmath.workdps(dps_scan):
-            dets, state = clamped_determinants(br, Dl, guess, dps_scan)
+            dets, state = clamped_determinants(br, Dl, seed(Dl), dps_scan)
         rows.append((Dl, dets, state))
-        guess = tuple(2 * u - v for u, v in zip(state, prev)) if prev is not None else state
-        prev = state
     points = []
     for (D0, d0, st0), (D1, d1, _) in zip(rows, rows[1:]):
         for parity in ("odd", "even"):

@@ -79,7 +79,8 @@ def _thresholds(sheet, r):
         tolerance_floor=1e-8, floor_reason="the solver's grid error at the branch's end", models=True)
 def _primary(scene, quick=False, progress=False):
     from asymptotics.model import FLUID_HINGED
-    from verify.bvp.primary import primary_branch, primary_state, singular_points
+    from verify.bvp.collocation import newton
+    from verify.bvp.primary import primary_branch, singular_points
     from verify.bvp.stability import index
     from verify.models_cmd import describe
     from verify.references.onset import onset_loads
@@ -112,11 +113,21 @@ def _primary(scene, quick=False, progress=False):
         A = np.array([s.max_deflection[0] for s in sols]) / LAMBDA
         idx = [int(index(s)) for s in sols]
         ppw2 = int(math.ceil(b.ppw * 5 / 4))
-        ref = primary_state(sheet, L, pts[-1].Delta, ppw=ppw2)
-        err = abs(ref.P - P[-1]) / abs(P[-1])
+        start2, pts2 = primary_branch(sheet, L, hi * LAMBDA, ppw2)
+        D2 = np.array([p.Delta for p in pts2]) / LAMBDA
+        # the last point both grids reach (a little inside, off where a branch may end in a fold), re-solved on
+        # the finer grid
+        k = int(np.flatnonzero(D <= min(D.max(), D2.max()) * (1 - 0.02))[-1])
+        j2 = int(np.argmin(np.abs(D2 - D[k])))
+        fine = newton(start2.g, pts2[j2].y[:-1], float(pts[k].Delta))
+        err = abs(fine.P - P[k]) / abs(P[k])
         model = (f"full problem, primary branch of {sheet.name} (verify.bvp.primary.primary_branch: continuation "
                  f"in Delta, {b.ppw} nodes per wavelength, {sols[0].g.N + 1} nodes)")
-        kind = f"P at the branch's last point (Delta/lambda = {D[-1]:.4g}) against {ppw2} nodes per wavelength"
+        kind = f"P at Delta/lambda = {D[k]:.4g} against {ppw2} nodes per wavelength"
+        if abs(D2.max() - D.max()) > 1e-3 * D.max() and min(D.max(), D2.max()) < hi:
+            b.notes.append(f"{Lkey}: the branch stops at Delta/lambda = {D.max():.4g} on {b.ppw} nodes per wavelength "
+                           f"({pts.stopped}) and at {D2.max():.4g} on {ppw2} ({pts2.stopped}): it is not resolved "
+                           f"beyond {min(D.max(), D2.max()):.4g}, and the error is measured there.")
         for q in scene.quantities:
             y = P if q == "P" else A
             for a, z, i in _runs(idx):
