@@ -55,7 +55,6 @@ def test_the_fold_branch_is_the_papers_scaled(winkler):
     f64, _, _ = winkler
     L = 21 * math.pi
     m = np.concatenate([np.linspace(0.0, 0.99, 40), 1 - np.logspace(-3, -14, 12)])
-    m1 = 1 - m
     eps = np.finfo(float).eps
     for name, factor in (("fold_P_of_m", 1.0), ("fold_delta_of_m", 2.0), ("fold_xi_of_m", 1.0)):
         mm = m[1:] if name == "fold_xi_of_m" else m
