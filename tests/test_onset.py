@@ -144,6 +144,31 @@ def test_transitions_of_a_clamped_model_are_certified():
         assert p["digits"] >= 25 and p["bvp_rel_diff"] <= rtol
 
 
+@pytest.mark.slow
+def test_clamped_route_on_a_long_sheet():
+    """L/lambda = 10.5, where the shot over L/2 grows like exp(L/4): the scan starts each step from the solver's
+    state and ends where the solver's branch does.  Every point certified to 20 digits or more at two mpmath
+    precisions (raised where the shot's conditioning needs it); the first against the solver's own (float64
+    continuation on two grids, an independent discretisation).  Past the first, the solver's two grids do not
+    agree on this sheet (0-1 digits: the fold localises at the clamped ends), so they are no reference there."""
+    import math
+
+    from verify.bvp.primary import singular_points
+    from verify.references import singular_model as SM
+
+    sheet = M.BUILTIN["winkler-clamped"]
+    reach = []
+    pts = SM.clamped_singular_points(sheet, "10.5", 0.1, reach=reach)
+    top, why = reach[0]
+    assert 0.5 < top <= 1.05 and (why == "" or "under-resolved" in why or "self-contact" in why)
+    assert len(pts) >= 2 and all(p.digits >= 20 for p in pts), pts
+    solver = singular_points(sheet, 10.5 * 2 * math.pi, 0.1 * 2 * math.pi)["points"]
+    first, mine = solver[0], pts[0]
+    assert first["parity"] == mine.parity and first["digits"] >= 6, first  # resolved on both grids
+    rel = abs(first["Delta"] / (2 * math.pi) / float(mine.Delta_over_lambda) - 1)
+    assert rel <= 10.0 ** -(min(first["digits"], 8) - 1), (mine, first, rel)
+
+
 def test_transitions_without_a_certified_route_are_the_solvers():
     """Free ends have no certified route: the solver's points, labelled, and the reasons."""
     from verify.transitions import format_text, transitions

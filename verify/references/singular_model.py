@@ -618,6 +618,7 @@ def _solver_seeds(sheet, L_over_lambda, Delta_max):
     L = float(L_over_lambda) * 2 * math.pi
     start, pts = primary_branch(sheet, L, float(Delta_max), 36)
     Ds = np.array([p.Delta for p in pts])
+    first = float(Ds.min())
 
     def seed(Delta):
         j = int(np.argmin(np.abs(Ds - float(Delta))))
@@ -626,11 +627,11 @@ def _solver_seeds(sheet, L_over_lambda, Delta_max):
         b = float((start.g.D @ sol.phi)[-1])
         return b, float(sol.Q[-1]), float(sol.P)
 
-    return seed, float(Ds.max()), pts.stopped
+    return seed, float(Ds.max()), pts.stopped, first
 
 
 def clamped_singular_points(sheet, L_over_lambda, Delta_over_L_max: float = 0.1, *, dps: int = 30, extra: int = 15,
-                            dps_scan: int = 20, scan: int = 48, reach: list | None = None) -> list:
+                            dps_scan: int = 20, scan: int = 48, reach: list | None = None, min_digits: float = 20) -> list:
     """The singular points of a clamped model's symmetric primary branch, certified at two precisions.
 
     Each parity class has its own determinant (:data:`_CLAMPED`), so the
@@ -638,18 +639,28 @@ def clamped_singular_points(sheet, L_over_lambda, Delta_over_L_max: float = 0.1,
     is in Delta, ``scan`` equal steps up to ``Delta_over_L_max`` L; at each
     step Newton in (b, Q0, P) starts from the solver's state at that Delta
     (:func:`_solver_seeds`), so the scan ends where the solver's branch does
-    (``reach``, if given a list, receives (Delta_over_lambda reached, why));
-    ``a`` of each point is its end curvature b.
+    (``reach``, if given a list, receives (Delta_over_lambda reached, why)),
+    after a geometric lead-in from the solver's first state.  The shot's
+    condition grows like exp(L/4): a point whose two precisions agree to
+    fewer than ``min_digits`` digits is certified again ``extra`` digits
+    higher, up to three times.  ``a`` of each point is its end curvature b.
     """
     L_lam = mpmath.mpf(str(L_over_lambda))
     br = clamped_branch(sheet, L_over_lambda)
     with mpmath.workdps(dps_scan):
         L = 2 * mpmath.pi * L_lam
         Ds_grid = [L * Delta_over_L_max * mpmath.mpf(i) / scan for i in range(1, scan + 1)]
-    seed, top, stopped = _solver_seeds(sheet, L_over_lambda, Delta_over_L_max * float(L))
+    seed, top, stopped, first = _solver_seeds(sheet, L_over_lambda, Delta_over_L_max * float(L))
     if reach is not None:
         reach.append((top / (2 * math.pi), "" if top >= float(Ds_grid[-1]) * (1 - 1e-9) else stopped))
-    Ds_grid = [Dl for Dl in Ds_grid if float(Dl) <= top]
+    # below the first equal step, a geometric lead-in from where the solver's branch starts: on a long sheet the
+    # first point (Delta ~ lambda^2/L) can lie below one step
+    with mpmath.workdps(dps_scan):
+        lead, x = [], mpmath.mpf(first)
+        while x < Ds_grid[0] / 1.5:
+            lead.append(x)
+            x *= 2
+    Ds_grid = [Dl for Dl in lead + Ds_grid if float(Dl) <= top]
     rows = []
     for Dl in Ds_grid:
         with mpmath.workdps(dps_scan):
@@ -664,23 +675,34 @@ def clamped_singular_points(sheet, L_over_lambda, Delta_over_L_max: float = 0.1,
 
             def make_f(d, g=g, parity=parity):
                 def f(x):
-                    dets, st = clamped_determinants(br, x, g[0], d)
+                    try:  # from the last state: one or two Newton steps once the bracket is tight
+                        dets, st = clamped_determinants(br, x, g[0], d)
+                    except RuntimeError:  # a whole scan step away on a steep branch: from the solver's state
+                        dets, st = clamped_determinants(br, x, seed(x), d)
                     g[0] = st
                     return dets[parity]
                 return f
 
-            found = []
-            for d, root in zip((dps, dps + extra), _certify(make_f, D0, D1, dps_scan, dps, extra)):
-                with mpmath.workdps(d):
-                    _, st = clamped_determinants(br, root, g[0], d)
-                    found.append((root, st[0], st[2]))
-            (r1, b1, P1), (r2, b2, P2) = found
-            with mpmath.workdps(dps + extra):
+            # the shot's conditioning grows with L: where the two precisions agree to fewer than ``min_digits``
+            # digits, both are raised by ``extra`` (at most three times)
+            d_lo = dps
+            for _ in range(4):
+                found = []
+                for d, root in zip((d_lo, d_lo + extra), _certify(make_f, D0, D1, dps_scan, d_lo, extra)):
+                    with mpmath.workdps(d):
+                        _, st = clamped_determinants(br, root, g[0], d)
+                        found.append((root, st[0], st[2]))
+                (r1, b1, P1), (r2, b2, P2) = found
+                with mpmath.workdps(d_lo + extra):
+                    # Delta and P (the end curvature b passes through 0 along a clamped branch: no relative digits)
+                    digits = min(float(-mpmath.log10(abs(u / v - 1))) if u != v else d_lo + extra
+                                 for u, v in ((r1, r2), (P1, P2)))
+                if digits >= min_digits:
+                    break
+                d_lo += extra
+            with mpmath.workdps(d_lo + extra):
                 lam = 2 * mpmath.pi
-                # Delta and P (the end curvature b passes through 0 along a clamped branch: no relative digits)
-                digits = min(float(-mpmath.log10(abs(u / v - 1))) if u != v else dps + extra
-                             for u, v in ((r1, r2), (P1, P2)))
-                points.append(ModelSingularPoint(parity, mpmath.nstr(b2, dps + extra), mpmath.nstr(r2 / lam, dps + extra),
-                                                 mpmath.nstr(P2, dps + extra), min(digits, dps)))
+                points.append(ModelSingularPoint(parity, mpmath.nstr(b2, d_lo + extra), mpmath.nstr(r2 / lam, d_lo + extra),
+                                                 mpmath.nstr(P2, d_lo + extra), min(digits, d_lo)))
     points.sort(key=lambda p: mpmath.mpf(p.Delta_over_lambda))
     return points
