@@ -3,8 +3,7 @@
 A :class:`Sheet` is a sheet of length ``L_over_lambda`` (L/lambda) of a
 sheet model on a foundation (the paper's, ``"fluid-hinged"``: an elastic
 sheet on a liquid, hinged ends, by default; any other built-in or file model
-with a foundation for the full problem: :meth:`Sheet.solve`,
-:meth:`Sheet.transitions`).  Its methods take the confinement as
+with a foundation).  Its methods take the confinement as
 ``Delta_over_lambda`` (Delta/lambda) and give every length over lambda and P
 in units of (B K)^(1/2), so that P = 2 at the onset of wrinkling; the energy
 is in units of (B K)^(1/2) lambda, so that P = dE/dDelta in the same units.
@@ -24,11 +23,13 @@ The toolkit's functions underneath keep their own units, lambda/(2 pi)
 * :meth:`Sheet.solve` -- the state of the full problem on the primary
   branch, followed by continuation from small Delta.
 
-The exact wrinkle and the envelope fold are the paper's model's (its Jacobi
-family, its generated code); another model gets :meth:`Sheet.solve` and
-:meth:`Sheet.transitions`, generated from the model
-(:mod:`verify.bvp.kernels`), and those two are refused for it with the
-reason.
+The exact wrinkle (the Jacobi family) and the full problem's fold branch
+(``fold(method="full")``, switched from the exact periodic branch) are the
+paper's model's.  Another model gets :meth:`Sheet.solve` and
+:meth:`Sheet.transitions` from the solver generated for it
+(:mod:`verify.bvp.kernels`) and :meth:`Sheet.fold` from its own envelope's
+generated code (:func:`asymptotics.codegen.model_module`); the other two are
+refused for it with the reason.
 
 The mode (number of half-waves) is :func:`asymptotics.wrinkle.primary_mode`:
 the branch born first from the flat state (n = N for L = N pi), the rule
@@ -296,9 +297,9 @@ class Sheet:
         A built-in model's name (:data:`asymptotics.model.BUILTIN`, ``python -m verify models``),
         a model file (.toml) or a :class:`asymptotics.model.SheetModel`, on a
         foundation (lengths over lambda need one).  The exact wrinkle and the
-        envelope fold are the paper's sheet's (``"fluid-hinged"``, the
-        default, or any model equal to it); any model gets :meth:`solve` and
-        :meth:`transitions`.
+        full problem's fold branch are the paper's sheet's (``"fluid-hinged"``,
+        the default, or any model equal to it); any model gets :meth:`solve`,
+        :meth:`transitions` and :meth:`fold` (its envelope, where it has one).
 
     Attributes
     ----------
@@ -486,7 +487,11 @@ class Sheet:
         branch switching, :func:`verify.scenes._compute.full_problem`, the
         branch of the scenes and of Fig. 4), on the Delta it covers.  Both
         need a commensurate sheet L = N pi with N odd (L/lambda = N/2), the
-        sheets the symmetric fold theory is built on.
+        sheets the symmetric fold theory is built on.  Another model: the
+        envelope fold of its own engine density, from its own generated code
+        (``python -m asymptotics codegen --model``, generated on first use),
+        on [Delta_F, L) with its Delta_F (:attr:`Delta_F_over_lambda`); the
+        full problem's fold branch is the paper's model's only.
 
         Returns
         -------
