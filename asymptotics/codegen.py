@@ -892,6 +892,7 @@ def modules(sheet=None) -> dict:
     }
 
 
+@lru_cache(maxsize=8)
 def model_modules(sheet) -> tuple:
     """(modules, skipped) for a model other than the paper's.
 
@@ -900,7 +901,8 @@ def model_modules(sheet) -> tuple:
     ``{filename: reason}`` for the rest: the periodic branch needs an exact
     periodic family declared by the model and proved for it
     (:func:`asymptotics.periodic.derive`), and the limits and series modules
-    are derived for the paper's sheet only.
+    are derived for the paper's sheet only.  Cached by the model: the
+    folder's modules, its README and the command's report share one derivation.
     """
     from . import periodic
 

@@ -380,8 +380,6 @@ class Sheet:
         return self._Delta_F
 
     def _paper_only(self, what):
-        if not self._paper and what == "fold(method='envelope')":
-            return
         if not self._paper:
             raise ValueError(f"model {self.model!r}: Sheet.{what} is the exact wrinkle of the paper's sheet "
                              "(fluid-hinged, its Jacobi family); this model has no exact family in the toolkit: use "
@@ -499,7 +497,8 @@ class Sheet:
         """
         if not isinstance(method, str) or method not in FOLD_METHODS:
             raise ValueError(f"method must be one of {FOLD_METHODS}, got {fmt(method)}")
-        self._paper_only(f"fold(method={method!r})")
+        if method == "full":  # the envelope fold exists for any model with one (its own generated code)
+            self._paper_only("fold(method='full')")
         self._odd_length(f"fold(method={method!r})")
         if method == "envelope":
             return self._fold_envelope(Delta_over_lambda)
